@@ -1,0 +1,216 @@
+# Cassie compliant-walking firmware — the one build file (GNU make, no CMake).
+#
+#   make deps         install the missing Debian packages (idempotent; root on Debian bookworm)
+#   make host         host programs under build/host/
+#   make target       bare-metal Cortex-M7 image, heap-symbol check, sizes and stack report
+#   make target-run   boot the image in QEMU (mps2-an500), print task statistics, exit 0
+#   make test         build and run every test suite, plain and with ASan/UBSan
+#   make bench        benchmarks (callgrind instruction counts, µs per tick) -> build/bench/
+#   make sim          the host simulation (see README for what it runs today)
+#   make clean        remove build/
+#
+# Source sets are discovered from the layout (README "Layout"), so adding a file never needs an
+# edit here:
+#   algorithms/ firmware/ gaits/*.cpp hal/<fw-grade>/   firmware-grade: no heap, no exceptions, no RTTI
+#   hal/target/                                         bare-metal backend (target only)
+#   hal/<backend>/                                      one static library per backend
+#   host_sim/ (apps in host_sim/apps/NAME.cpp)          host-only, links MuJoCo
+#   tests/                                              CppUTest suites mirroring the source tree
+#
+# Every object depends order-only on `deps`, so `make -j2 test` on a fresh machine installs first.
+
+SHELL := /bin/bash
+.DEFAULT_GOAL := host
+.SUFFIXES:
+.DELETE_ON_ERROR:
+
+BUILD := build
+
+# ---------------------------------------------------------------------------------------------
+# Flags
+# ---------------------------------------------------------------------------------------------
+CXX ?= g++
+ifeq ($(origin CXX),default)
+CXX := g++
+endif
+CXXSTD   := -std=c++17
+WARNINGS := -Wall -Wextra -Wpedantic -Wshadow -Werror
+# Firmware-grade code: the rules of DEVELOPERS.md made compiler-enforced.
+FW_FLAGS := -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-math-errno
+COMMON   := $(CXXSTD) $(WARNINGS) -I. -isystem /usr/include/eigen3 \
+            -include firmware/config/eigen_config.hpp -MMD -MP
+MUJOCO_LIBS := -lmujoco
+CPPUTEST_LIBS := -lCppUTestExt -lCppUTest
+
+# Host-only paths: compiled without FW_FLAGS (they may use the C++ library freely).
+HOST_ONLY_PATTERNS := host_sim/% tests/% gaits/optimizer/% hal/host/% hal/posix/% hal/replay/%
+
+# Variants: host (optimised, the programs and the plain test run) and asan (sanitised tests).
+VARIANT_FLAGS_host := -O2 -g -DNDEBUG
+VARIANT_FLAGS_asan := -O1 -g -fsanitize=address,undefined -fno-sanitize=vptr \
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer
+VARIANT_LDFLAGS_asan := -fsanitize=address,undefined
+
+# ---------------------------------------------------------------------------------------------
+# Sources
+# ---------------------------------------------------------------------------------------------
+find_cpp = $(sort $(shell find $(1) -name '*.cpp' 2>/dev/null))
+
+ALG_SRCS  := $(call find_cpp,algorithms)
+GAIT_SRCS := $(sort $(wildcard gaits/*.cpp))
+FW_SRCS   := $(filter-out firmware/main.cpp,$(call find_cpp,firmware))
+# hal/<dir>/ that are firmware-grade libraries linked into every build (e.g. the UDP codec).
+HAL_BACKENDS    := target replay host posix
+HAL_COMMON_DIRS := $(filter-out $(HAL_BACKENDS),$(notdir $(patsubst %/,%,$(wildcard hal/*/))))
+HAL_COMMON_SRCS := $(wildcard hal/*.cpp) $(foreach d,$(HAL_COMMON_DIRS),$(call find_cpp,hal/$(d)))
+CORE_SRCS := $(ALG_SRCS) $(GAIT_SRCS) $(FW_SRCS) $(HAL_COMMON_SRCS)
+
+HOST_SIM_APP_SRCS := $(sort $(wildcard host_sim/apps/*.cpp))
+HOST_SIM_LIB_SRCS := $(filter-out host_sim/apps/%,$(call find_cpp,host_sim))
+HOST_SIM_APPS     := $(patsubst host_sim/apps/%.cpp,$(BUILD)/host/%,$(HOST_SIM_APP_SRCS))
+
+TEST_SUPPORT_SRCS := $(call find_cpp,tests/support)
+# Closed-loop suites run the firmware on the in-process MuJoCo backend: their own binary.
+SIM_TEST_SRCS  := $(call find_cpp,tests/integration tests/hal/host)
+UNIT_TEST_SRCS := $(filter-out tests/support/% tests/target/% tests/integration/% tests/hal/host/%,\
+                    $(call find_cpp,tests))
+
+obj = $(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(2))
+fw_or_host_flags = $(if $(filter $(HOST_ONLY_PATTERNS),$(1)),,$(FW_FLAGS))
+
+# ---------------------------------------------------------------------------------------------
+# Host variants (host, asan): objects, libraries, test binaries
+# ---------------------------------------------------------------------------------------------
+define host_variant
+$(BUILD)/$(1)/obj/%.o: %.cpp | deps
+	@mkdir -p $$(@D)
+	$$(CXX) $$(COMMON) $$(VARIANT_FLAGS_$(1)) $$(call fw_or_host_flags,$$<) -c $$< -o $$@
+
+$(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS))
+$(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS))
+$(BUILD)/$(1)/lib/libhal_replay.a: $(call obj,$(1),$(call find_cpp,hal/replay))
+$(BUILD)/$(1)/lib/libhal_host.a: $(call obj,$(1),$(call find_cpp,hal/host))
+$(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
+
+$(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
+                  $(BUILD)/$(1)/lib/libcassie_core.a
+$(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.a \
+                  $(BUILD)/$(1)/lib/libhal_posix.a $(BUILD)/$(1)/lib/libcassie_core.a
+
+$(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS)
+	@mkdir -p $$(@D)
+	$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_UNIT_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+
+$(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
+	@mkdir -p $$(@D)
+	$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_SIM_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+
+$(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
+endef
+$(eval $(call host_variant,host))
+$(eval $(call host_variant,asan))
+
+$(BUILD)/%.a:
+	@mkdir -p $(@D)
+	@rm -f $@
+	$(if $^,ar rcs $@ $^,ar rcs $@)
+
+# Host programs --------------------------------------------------------------------------------
+HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a \
+                 $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
+$(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
+	$(CXX) -o $@ $< $(HOST_LIBS_SIM) $(MUJOCO_LIBS)
+
+HOST_PROGRAMS := $(HOST_SIM_APPS)
+.PHONY: host
+host: $(HOST_PROGRAMS)
+
+# ---------------------------------------------------------------------------------------------
+# Bare-metal Cortex-M7 target
+# ---------------------------------------------------------------------------------------------
+ARM_CXX  := arm-none-eabi-g++
+ARM_SIZE := arm-none-eabi-size
+TARGET_CPU := -mcpu=cortex-m7 -mfpu=fpv5-d16 -mfloat-abi=hard -mthumb
+TARGET_CXXFLAGS := $(CXXSTD) $(WARNINGS) $(TARGET_CPU) $(FW_FLAGS) -O2 -g -DNDEBUG \
+                   -DCASSIE_TARGET_BUILD -ffunction-sections -fdata-sections -fno-use-cxa-atexit \
+                   -fstack-usage -fcallgraph-info=su -I. -isystem /usr/include/eigen3 \
+                   -include firmware/config/eigen_config.hpp -MMD -MP
+TARGET_LD_SCRIPT := linker/cortex_m7_mps2_an500.ld
+TARGET_LDFLAGS := $(TARGET_CPU) -T $(TARGET_LD_SCRIPT) -nostartfiles --specs=nano.specs \
+                  -Wl,--gc-sections -Wl,--no-warn-rwx-segments
+TARGET_SRCS := $(CORE_SRCS) $(call find_cpp,hal/target) firmware/main.cpp
+TARGET_OBJS := $(call obj,target,$(TARGET_SRCS))
+TARGET_ELF  := $(BUILD)/target/cassie-fw.elf
+
+$(BUILD)/target/obj/%.o: %.cpp | deps
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(TARGET_CXXFLAGS) -c $< -o $@
+
+# Links an image and runs the heap-symbol check on it: an image that links malloc never exists.
+define link_target_image
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(TARGET_LDFLAGS) -Wl,-Map=$@.map -o $@.unchecked $(1) -lm
+	tools/check_no_heap.sh $@.unchecked
+	mv $@.unchecked $@
+endef
+
+$(TARGET_ELF): $(TARGET_OBJS) $(TARGET_LD_SCRIPT) tools/check_no_heap.sh
+	$(call link_target_image,$(TARGET_OBJS))
+
+# Negative tests of the heap check: each of these images must be rejected by it.
+HEAP_NEGATIVE_SRCS := $(wildcard tests/target/heap_check_negative/*.cpp)
+TARGET_BASE_OBJS := $(filter-out $(call obj,target,firmware/main.cpp),$(TARGET_OBJS))
+$(BUILD)/target/heap_check_negative/%.elf: $(BUILD)/target/obj/tests/target/heap_check_negative/%.o \
+                                            $(TARGET_BASE_OBJS)
+	@mkdir -p $(@D)
+	$(ARM_CXX) $(TARGET_LDFLAGS) -o $@ $^ -lm
+
+.PHONY: target target-heap-negative target-run
+target: $(TARGET_ELF) target-heap-negative
+	@echo "== size (text = code + rodata in flash; data copied to RAM; bss zeroed RAM)"
+	@$(ARM_SIZE) $(TARGET_ELF)
+	@echo "== stack report (-fstack-usage / -fcallgraph-info)"
+	@python3 tools/stack_report.py $(BUILD)/target/obj
+
+target-heap-negative: $(patsubst tests/target/heap_check_negative/%.cpp,$(BUILD)/target/heap_check_negative/%.elf,$(HEAP_NEGATIVE_SRCS))
+	@for elf in $^; do \
+	  if tools/check_no_heap.sh $$elf > $$elf.log 2>&1; then \
+	    echo "heap check FAILED to reject $$elf"; exit 1; \
+	  else \
+	    echo "heap check rejects $$(basename $$elf): $$(grep -m1 'forbidden symbol' $$elf.log)"; \
+	  fi; \
+	done
+
+QEMU := qemu-system-arm
+QEMU_FLAGS := -M mps2-an500 -cpu cortex-m7 -nographic -monitor none -serial none \
+              -semihosting-config enable=on,target=native -icount shift=0
+target-run: $(TARGET_ELF)
+	timeout 120 $(QEMU) $(QEMU_FLAGS) -kernel $(TARGET_ELF)
+
+# ---------------------------------------------------------------------------------------------
+# Tests, benchmarks, simulation
+# ---------------------------------------------------------------------------------------------
+.PHONY: test test-build
+test-build: $(host_TEST_BINS) $(asan_TEST_BINS)
+test: test-build
+	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS)
+
+.PHONY: bench
+bench: test-build
+	@tools/bench.sh
+
+.PHONY: sim
+sim: host target
+	@echo "make sim: the MuJoCo simulator and walking controller are not built yet (see README);"
+	@echo "running the firmware image in QEMU instead."
+	$(MAKE) --no-print-directory target-run
+
+# ---------------------------------------------------------------------------------------------
+.PHONY: deps clean
+deps:
+	@tools/install_deps.sh
+
+clean:
+	rm -rf $(BUILD)
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,46 @@
+#pragma once
+// The hardware abstraction layer: one small interface, one implementation per backend, chosen at
+// link time by the Makefile (no virtual dispatch anywhere on the 2 kHz path).
+//
+//   hal/target/   bare-metal Cortex-M7 (SysTick clock, semihosting console)
+//   hal/replay/   deterministic replay of recorded frames with a loopback of commands (tests)
+//   hal/host/     in-process MuJoCo simulation, lockstep
+//   hal/posix/    Agility UDP protocol over POSIX sockets (robot or any protocol simulator)
+//
+// Timing contract: wait_next_tick() returns once per 500 µs base tick (or, in lockstep backends,
+// once the next sensor frame is available); read_sensors() then yields that tick's newest frame.
+#include <cstdint>
+
+#include "hal/command_frame.hpp"
+#include "hal/sensor_frame.hpp"
+
+namespace hal {
+
+enum class Status : uint8_t {
+  kOk,         // a new frame was delivered
+  kNoNewData,  // nothing new since the last call; the frame argument is untouched
+  kError,      // the link reported a fault; the frame argument is untouched
+};
+
+// Brings the backend up. Must be called once before anything else.
+Status init();
+
+// Copies the newest sensor frame into `frame` if there is one.
+Status read_sensors(SensorFrame& frame);
+
+// Sends one command frame. The caller has already made it safe (firmware/command_gate.hpp).
+void write_command(const CommandFrame& command);
+
+// Monotonic microseconds, wrapping at 2^32 (71.6 min): compare with elapsed_us(), never with <.
+uint32_t now_us();
+
+// Blocks until the next base tick.
+void wait_next_tick();
+
+// Writes a NUL-terminated diagnostic line (semihosting on the target, stderr on hosts).
+void console_write(const char* text);
+
+// Wrap-safe interval between two now_us() readings (valid for intervals below 2^31 µs).
+inline uint32_t elapsed_us(uint32_t from_us, uint32_t to_us) { return to_us - from_us; }
+
+}  // namespace hal

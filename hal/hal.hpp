@@ -37,6 +37,10 @@ uint32_t now_us();
 // Blocks until the next base tick.
 void wait_next_tick();
 
+// The backend's request to end the run: end of a replay, the target's tick budget under QEMU, a
+// signal on hosts. Real-robot backends never ask to stop.
+bool should_stop();
+
 // Writes a NUL-terminated diagnostic line (semihosting on the target, stderr on hosts).
 void console_write(const char* text);
 

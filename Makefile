@@ -23,8 +23,17 @@ SHELL := /bin/bash
 .DEFAULT_GOAL := host
 .SUFFIXES:
 .DELETE_ON_ERROR:
+.SECONDARY:
 
 BUILD := build
+# Compile lines are echoed in short form; `make V=1` shows the full commands.
+ifeq ($(V),1)
+Q :=
+L :=
+else
+Q = @echo "  CXX  $@";
+L = @echo "  LD   $@";
+endif
 
 # ---------------------------------------------------------------------------------------------
 # Flags
@@ -84,7 +93,7 @@ fw_or_host_flags = $(if $(filter $(HOST_ONLY_PATTERNS),$(1)),,$(FW_FLAGS))
 define host_variant
 $(BUILD)/$(1)/obj/%.o: %.cpp | deps
 	@mkdir -p $$(@D)
-	$$(CXX) $$(COMMON) $$(VARIANT_FLAGS_$(1)) $$(call fw_or_host_flags,$$<) -c $$< -o $$@
+	$$(Q)$$(CXX) $$(COMMON) $$(VARIANT_FLAGS_$(1)) $$(call fw_or_host_flags,$$<) -c $$< -o $$@
 
 $(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS))
 $(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS))
@@ -99,11 +108,11 @@ $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.
 
 $(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS)
 	@mkdir -p $$(@D)
-	$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_UNIT_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_UNIT_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
 $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
 	@mkdir -p $$(@D)
-	$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_SIM_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_SIM_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
 $(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
 endef
@@ -113,13 +122,13 @@ $(eval $(call host_variant,asan))
 $(BUILD)/%.a:
 	@mkdir -p $(@D)
 	@rm -f $@
-	$(if $^,ar rcs $@ $^,ar rcs $@)
+	@ar rcs $@ $^
 
 # Host programs --------------------------------------------------------------------------------
 HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a \
                  $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
-	$(CXX) -o $@ $< $(HOST_LIBS_SIM) $(MUJOCO_LIBS)
+	$(L)$(CXX) -o $@ $< $(HOST_LIBS_SIM) $(MUJOCO_LIBS)
 
 HOST_PROGRAMS := $(HOST_SIM_APPS)
 .PHONY: host
@@ -144,30 +153,32 @@ TARGET_ELF  := $(BUILD)/target/cassie-fw.elf
 
 $(BUILD)/target/obj/%.o: %.cpp | deps
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(TARGET_CXXFLAGS) -c $< -o $@
+	$(Q)$(ARM_CXX) $(TARGET_CXXFLAGS) -c $< -o $@
 
 # Links an image and runs the heap-symbol check on it: an image that links malloc never exists.
 define link_target_image
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(TARGET_LDFLAGS) -Wl,-Map=$@.map -o $@.unchecked $(1) -lm
-	tools/check_no_heap.sh $@.unchecked
-	mv $@.unchecked $@
+	$(L)$(ARM_CXX) $(TARGET_LDFLAGS) -Wl,-Map=$@.map -o $@.unchecked $(1) -lm
+	@tools/check_no_heap.sh $@.unchecked
+	@mv $@.unchecked $@
 endef
 
 $(TARGET_ELF): $(TARGET_OBJS) $(TARGET_LD_SCRIPT) tools/check_no_heap.sh
 	$(call link_target_image,$(TARGET_OBJS))
 
-# Negative tests of the heap check: each of these images must be rejected by it.
+# Negative tests of the heap check: each of these images must be rejected by it. They link with
+# newlib's nosys stubs (which provide _sbrk) and a heap start symbol: the realistic way an
+# allocating image gets built.
 HEAP_NEGATIVE_SRCS := $(wildcard tests/target/heap_check_negative/*.cpp)
 TARGET_BASE_OBJS := $(filter-out $(call obj,target,firmware/main.cpp),$(TARGET_OBJS))
 $(BUILD)/target/heap_check_negative/%.elf: $(BUILD)/target/obj/tests/target/heap_check_negative/%.o \
                                             $(TARGET_BASE_OBJS)
 	@mkdir -p $(@D)
-	$(ARM_CXX) $(TARGET_LDFLAGS) -o $@ $^ -lm
+	$(L)$(ARM_CXX) $(TARGET_LDFLAGS) --specs=nosys.specs -Wl,--defsym=end=_ebss -o $@ $^ -lm
 
 .PHONY: target target-heap-negative target-run
 target: $(TARGET_ELF) target-heap-negative
-	@echo "== size (text = code + rodata in flash; data copied to RAM; bss zeroed RAM)"
+	@echo "== size: text = code + rodata (flash); data = initialised RAM (also in flash); bss = zeroed RAM incl. the 32 KiB stack"
 	@$(ARM_SIZE) $(TARGET_ELF)
 	@echo "== stack report (-fstack-usage / -fcallgraph-info)"
 	@python3 tools/stack_report.py $(BUILD)/target/obj
@@ -177,7 +188,7 @@ target-heap-negative: $(patsubst tests/target/heap_check_negative/%.cpp,$(BUILD)
 	  if tools/check_no_heap.sh $$elf > $$elf.log 2>&1; then \
 	    echo "heap check FAILED to reject $$elf"; exit 1; \
 	  else \
-	    echo "heap check rejects $$(basename $$elf): $$(grep -m1 'forbidden symbol' $$elf.log)"; \
+	    echo "heap check rejects $$(basename $$elf): $$(sed -nE "s/.*forbidden symbol '([^']*)'.*/\1/p" $$elf.log | paste -sd, -)"; \
 	  fi; \
 	done
 
@@ -196,7 +207,7 @@ test: test-build
 	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS)
 
 .PHONY: bench
-bench: test-build
+bench: host
 	@tools/bench.sh
 
 .PHONY: sim

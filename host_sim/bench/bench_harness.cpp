@@ -1,0 +1,55 @@
+#include "host_sim/bench/bench_harness.hpp"
+
+#include <valgrind/callgrind.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace bench {
+
+namespace {
+volatile double g_sink = 0.0;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+void keep(double value) { g_sink = g_sink + value; }
+
+int run(int argc, char** argv, const Case* cases, int count) {
+  const char* only = nullptr;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--case") == 0) only = argv[i + 1];
+  }
+  const bool under_valgrind = RUNNING_ON_VALGRIND != 0;
+  for (int c = 0; c < count; ++c) {
+    const Case& bench_case = cases[c];
+    if (only != nullptr && std::strcmp(only, bench_case.name) != 0) continue;
+    for (int i = 0; i < 3; ++i) bench_case.run_once();  // warm caches and lazy state
+    if (under_valgrind) {
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_TOGGLE_COLLECT;
+      for (int i = 0; i < kCallgrindCalls; ++i) bench_case.run_once();
+      CALLGRIND_TOGGLE_COLLECT;
+      CALLGRIND_DUMP_STATS_AT(bench_case.name);
+      std::printf("BENCH %s callgrind_calls=%d\n", bench_case.name, kCallgrindCalls);
+      continue;
+    }
+    long calls = 0;
+    long batch = 1;
+    const auto start = std::chrono::steady_clock::now();
+    double elapsed = 0.0;
+    while (elapsed < 0.3) {
+      for (long i = 0; i < batch; ++i) bench_case.run_once();
+      calls += batch;
+      batch *= 2;
+      elapsed = seconds_since(start);
+    }
+    std::printf("BENCH %s us_per_call=%.3f calls=%ld\n", bench_case.name, 1e6 * elapsed / calls, calls);
+  }
+  return 0;
+}
+
+}  // namespace bench

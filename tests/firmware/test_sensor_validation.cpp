@@ -57,3 +57,14 @@ TEST(SensorValidation, RejectsNonUnitQuaternionAndImuNotReady) {
   frame.imu.data_good = false;
   CHECK(check() == fw::FrameCheck::kImuNotReady);
 }
+
+TEST(SensorValidation, UsesMirroredRangesForTheRightLeg) {
+  // Hip roll: left [-15°, 22.5°], right [-22.5°, 15°] (model table), each widened by 10°.
+  const double deg = 3.14159265358979323846 / 180.0;
+  frame.drive[hal::kLeftHipRoll].position_rad = 30.0 * deg;
+  CHECK(check() == fw::FrameCheck::kValid);
+  frame.drive[hal::kRightHipRoll].position_rad = 30.0 * deg;
+  CHECK(check() == fw::FrameCheck::kPositionOutOfRange);
+  frame.drive[hal::kRightHipRoll].position_rad = -30.0 * deg;
+  CHECK(check() == fw::FrameCheck::kValid);
+}

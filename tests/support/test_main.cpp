@@ -2,7 +2,9 @@
 //  - forbids Eigen heap allocation around every test (EIGEN_RUNTIME_NO_MALLOC, see
 //    firmware/config/eigen_config.hpp) and turns any fw::assert_failed — an Eigen allocation, a
 //    bounds violation, a firmware invariant — into a failure of the test that caused it;
-//  - counts tests and prints one machine-readable line that tools/run_tests.sh sums up.
+//  - counts tests and prints one machine-readable line that tools/run_tests.sh sums up;
+//  - runs without CppUTest's own new/delete leak detector: MuJoCo keeps process-wide caches that
+//    it reports as leaks, and the sanitized build's LeakSanitizer checks leaks properly.
 #include <Eigen/Core>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +12,7 @@
 #include "tests/support/test_harness_plugins.hpp"
 
 #include "CppUTest/CommandLineTestRunner.h"
+#include "CppUTest/MemoryLeakWarningPlugin.h"
 #include "CppUTest/TestPlugin.h"
 #include "CppUTest/TestRegistry.h"
 
@@ -77,9 +80,15 @@ void clear_assertions() {
 }  // namespace test_support
 
 int main(int argc, char** argv) {
+  MemoryLeakWarningPlugin::turnOffNewDeleteOverloads();
   static FirmwareRulesPlugin plugin;
-  TestRegistry::getCurrentRegistry()->installPlugin(&plugin);
-  const int result = CommandLineTestRunner::RunAllTests(argc, argv);
+  TestRegistry* registry = TestRegistry::getCurrentRegistry();
+  registry->installPlugin(&plugin);
+  int result = 0;
+  {
+    CommandLineTestRunner runner(argc, argv, registry);
+    result = runner.runAllTestsMain();
+  }
   std::printf("TEST-COUNTS %d %d\n", plugin.passed(), plugin.failed());
   return result;
 }

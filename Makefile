@@ -108,11 +108,11 @@ $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.
 
 $(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS)
 	@mkdir -p $$(@D)
-	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_UNIT_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
 $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
 	@mkdir -p $$(@D)
-	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) $$($(1)_SIM_LIBS) $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_SIM_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
 $(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
 endef
@@ -128,7 +128,7 @@ $(BUILD)/%.a:
 HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a \
                  $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
-	$(L)$(CXX) -o $@ $< $(HOST_LIBS_SIM) $(MUJOCO_LIBS)
+	$(L)$(CXX) -o $@ $< -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
 
 HOST_PROGRAMS := $(HOST_SIM_APPS)
 .PHONY: host

@@ -29,6 +29,7 @@ struct Estimate {
 hal::SensorFrame g_incoming;      // scratch for hal::read_sensors
 hal::SensorFrame g_latest_valid;  // the frame every task uses this tick
 bool g_have_valid_frame = false;
+bool g_estop_engaged = false;
 InputStats g_input;
 OutputStats g_output;
 SupervisorState g_supervisor;
@@ -71,9 +72,11 @@ void sensor_input_task() {
   }
   supervisor_report_frame(g_supervisor, config.supervisor, accepted);
 
-  if (accepted && g_latest_valid.radio.signal_good &&
-      g_latest_valid.radio.channel[8] < config.estop_threshold) {
-    supervisor_raise(g_supervisor, Fault::kEStop);
+  // The e-stop is raised once per engagement (its response latches), not once per frame.
+  if (accepted) {
+    const bool engaged = g_latest_valid.radio.signal_good && g_latest_valid.radio.channel[8] < config.estop_threshold;
+    if (engaged && !g_estop_engaged) supervisor_raise(g_supervisor, Fault::kEStop);
+    g_estop_engaged = engaged;
   }
 }
 
@@ -132,6 +135,7 @@ void firmware_init() {
   g_output = OutputStats{};
   g_estimate = Estimate{};
   g_have_valid_frame = false;
+  g_estop_engaged = false;
   g_latest_valid = hal::SensorFrame{};
   g_command = hal::CommandFrame{};
   g_scheduler = Scheduler(kTasks, kTaskCount, firmware_config().scheduler, hal::now_us, on_task_overrun_fault);

@@ -6,9 +6,10 @@ namespace fw {
 
 namespace {
 
-// Encoders can read slightly past a hard stop (compliance, calibration); beyond this margin the
-// reading is an encoder fault, not a pose.
-constexpr double kRangeMargin_rad = cassie::deg_to_rad(10.0);
+// Joints pass their nominal range in hard contacts and falls (the tarsus reaches 180° when the
+// unpowered robot collapses in simulation: tests/hal/host); beyond this margin a reading is an
+// encoder fault, not a pose.
+constexpr double kRangeMargin_rad = cassie::deg_to_rad(30.0);
 
 // Joint damping used in kDamping, per leg motor (hip roll, hip yaw, hip pitch, knee, foot): enough
 // to lower the robot over about a second without saturating.

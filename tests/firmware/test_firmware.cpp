@@ -135,3 +135,9 @@ TEST(Firmware, NoTorqueBeforeSensingIsValid) {
   CHECK(mode() == fw::Mode::kStartup);
   CHECK(all_torques_zero());
 }
+
+TEST(Firmware, EStopIsRaisedOncePerEngagement) {
+  g_script = [](uint64_t tick) { return tick >= 60 ? Script::kEStop : Script::kGood; };
+  run_firmware(300);
+  UNSIGNED_LONGS_EQUAL(1, faults(fw::Fault::kEStop));
+}

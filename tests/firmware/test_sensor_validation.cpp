@@ -59,12 +59,12 @@ TEST(SensorValidation, RejectsNonUnitQuaternionAndImuNotReady) {
 }
 
 TEST(SensorValidation, UsesMirroredRangesForTheRightLeg) {
-  // Hip roll: left [-15°, 22.5°], right [-22.5°, 15°] (model table), each widened by 10°.
+  // Hip roll: left [-15°, 22.5°], right [-22.5°, 15°] (model table), each widened by 30°.
   const double deg = 3.14159265358979323846 / 180.0;
-  frame.drive[hal::kLeftHipRoll].position_rad = 30.0 * deg;
+  frame.drive[hal::kLeftHipRoll].position_rad = 50.0 * deg;
   CHECK(check() == fw::FrameCheck::kValid);
-  frame.drive[hal::kRightHipRoll].position_rad = 30.0 * deg;
+  frame.drive[hal::kRightHipRoll].position_rad = 50.0 * deg;
   CHECK(check() == fw::FrameCheck::kPositionOutOfRange);
-  frame.drive[hal::kRightHipRoll].position_rad = -30.0 * deg;
+  frame.drive[hal::kRightHipRoll].position_rad = -50.0 * deg;
   CHECK(check() == fw::FrameCheck::kValid);
 }

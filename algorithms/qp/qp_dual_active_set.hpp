@@ -33,6 +33,7 @@ struct QpWorkspace {
   Eigen::Matrix<double, N, 1> z;     // primal step direction (and scratch)
   Eigen::Matrix<double, N, 1> r;     // dual step direction (and scratch)
   Eigen::Matrix<double, N, 1> work;  // scratch
+  int first_row[N];  // J(i, j) = 0 for i < first_row[j] (exact zeros, tracked through rotations)
   int perm[N];      // internal variable k is the caller's variable perm[k]
   int inv_perm[N];  // and the caller's variable i is internal variable inv_perm[i]
   int active[N];    // internal constraint ids 2k + side (k < N: bound of variable k; else row k−N)
@@ -77,14 +78,22 @@ void compute_d(QpWorkspace<N, M>& w, int id) {
   if (k < N) {
     for (int j = 0; j < N; ++j) w.d(j) = sign * w.J(k, j);
   } else {
-    for (int j = 0; j < N; ++j) w.d(j) = sign * w.J.col(j).dot(w.At.col(k - N));
+    for (int j = 0; j < N; ++j) {
+      const int n = N - w.first_row[j];
+      w.d(j) = sign * w.J.col(j).tail(n).dot(w.At.col(k - N).tail(n));
+    }
   }
 }
 
-// Plane rotation of columns a and b of J: (J_a, J_b) ← (c J_a + s J_b, −s J_a + c J_b).
+// Plane rotation of columns a and b of J: (J_a, J_b) ← (c J_a + s J_b, −s J_a + c J_b). Rows
+// above both columns' first nonzero stay zero and are skipped: J starts lower triangular, so
+// while rotations act on high-numbered columns they touch only the lower rows.
 template <int N, int M>
 void rotate_j_columns(QpWorkspace<N, M>& w, int a, int b, double c, double s) {
-  for (int i = 0; i < N; ++i) {
+  const int from = w.first_row[a] < w.first_row[b] ? w.first_row[a] : w.first_row[b];
+  w.first_row[a] = from;
+  w.first_row[b] = from;
+  for (int i = from; i < N; ++i) {
     const double ja = w.J(i, a);
     const double jb = w.J(i, b);
     w.J(i, a) = c * ja + s * jb;
@@ -156,14 +165,20 @@ void drop_active(QpWorkspace<N, M>& w, int pos) {
 template <int N, int M>
 void solve_on_active_set(const QpProblem<N, M>& p, QpWorkspace<N, M>& w) {
   const int q = w.active_count;
-  for (int j = 0; j < N; ++j) w.work(j) = w.J.col(j).dot(w.g);  // Jᵀg
+  for (int j = 0; j < N; ++j) {  // Jᵀg
+    const int n = N - w.first_row[j];
+    w.work(j) = w.J.col(j).tail(n).dot(w.g.tail(n));
+  }
   for (int i = 0; i < q; ++i) {                                  // R⁻ᵀc, forward substitution
     double s = constraint_rhs(p, w, w.active[i]);
     for (int l = 0; l < i; ++l) s -= w.R(l, i) * w.z(l);
     w.z(i) = s / w.R(i, i);
   }
   w.x.setZero();
-  for (int j = 0; j < N; ++j) w.x += (j < q ? w.z(j) : -w.work(j)) * w.J.col(j);
+  for (int j = 0; j < N; ++j) {
+    const int n = N - w.first_row[j];
+    w.x.tail(n) += (j < q ? w.z(j) : -w.work(j)) * w.J.col(j).tail(n);
+  }
   for (int i = q - 1; i >= 0; --i) {  // u = R⁻¹(R⁻ᵀc + J₁ᵀg), back substitution
     double s = w.z(i) + w.work(i);
     for (int l = i + 1; l < q; ++l) s -= w.R(i, l) * w.u(l);
@@ -264,6 +279,7 @@ bool factorise(const QpProblem<N, M>& p, const QpConfig& config, QpWorkspace<N, 
   }
   w.J.setZero();
   for (int c = 0; c < N; ++c) {  // column c of Lt⁻¹ by column-oriented forward substitution
+    w.first_row[c] = c;
     w.J(c, c) = 1.0;
     for (int k = c; k < N; ++k) {
       const double v = w.J(k, c) / w.Lt(k, k);
@@ -530,7 +546,10 @@ QpStatus solve_qp(const QpProblem<N, M>& problem, const QpConfig& config,
       const double s_p = detail::constraint_residual(problem, w, pending);
       t2 = s_p < 0.0 ? -s_p / d2_sq : 0.0;
       w.z.setZero();
-      for (int j = q; j <= last; ++j) w.z += w.d(j) * w.J.col(j);
+      for (int j = q; j <= last; ++j) {
+        const int n = N - w.first_row[j];
+        w.z.tail(n) += w.d(j) * w.J.col(j).tail(n);
+      }
     } else if (blocking < 0) {
       status = QpStatus::kInfeasible;
       break;

@@ -7,6 +7,7 @@
 #   make test         build and run every test suite, plain and with ASan/UBSan
 #   make bench        benchmarks (callgrind instruction counts, µs per tick) -> build/bench/
 #   make sim          the host simulation (see README for what it runs today)
+#   make fuzz         coverage-guided fuzzing of the Agility UDP decoders, 60 s (libFuzzer)
 #   make clean        remove build/
 #
 # Source sets are discovered from the layout (README "Layout"), so adding a file never needs an
@@ -52,7 +53,7 @@ MUJOCO_LIBS := -lmujoco
 CPPUTEST_LIBS := -lCppUTestExt -lCppUTest
 
 # Host-only paths: compiled without FW_FLAGS (they may use the C++ library freely).
-HOST_ONLY_PATTERNS := host_sim/% tests/% gaits/optimizer/% hal/host/% hal/posix/% hal/replay/%
+HOST_ONLY_PATTERNS := host_sim/% tests/% gaits/optimizer/% hal/host/% hal/posix/% hal/replay/% hal/udp/%
 
 # Variants: host (optimised, the programs and the plain test run) and asan (sanitised tests).
 VARIANT_FLAGS_host := -O2 -g -DNDEBUG
@@ -69,7 +70,7 @@ ALG_SRCS  := $(call find_cpp,algorithms)
 GAIT_SRCS := $(sort $(wildcard gaits/*.cpp))
 FW_SRCS   := $(filter-out firmware/main.cpp,$(call find_cpp,firmware))
 # hal/<dir>/ that are firmware-grade libraries linked into every build (e.g. the UDP codec).
-HAL_BACKENDS    := target replay host posix
+HAL_BACKENDS    := target replay host posix udp
 HAL_COMMON_DIRS := $(filter-out $(HAL_BACKENDS),$(notdir $(patsubst %/,%,$(wildcard hal/*/))))
 HAL_COMMON_SRCS := $(wildcard hal/*.cpp) $(foreach d,$(HAL_COMMON_DIRS),$(call find_cpp,hal/$(d)))
 CORE_SRCS := $(ALG_SRCS) $(GAIT_SRCS) $(FW_SRCS) $(HAL_COMMON_SRCS)
@@ -100,6 +101,7 @@ $(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS))
 $(BUILD)/$(1)/lib/libhal_replay.a: $(call obj,$(1),$(call find_cpp,hal/replay))
 $(BUILD)/$(1)/lib/libhal_host.a: $(call obj,$(1),$(call find_cpp,hal/host))
 $(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
+$(BUILD)/$(1)/lib/libhal_udp.a: $(call obj,$(1),$(call find_cpp,hal/udp))
 
 $(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
                   $(BUILD)/$(1)/lib/libcassie_core.a
@@ -113,6 +115,9 @@ $(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT
 $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
 	@mkdir -p $$(@D)
 	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_SIM_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+
+# Closed-loop suites also start the host programs (UDP loopback tests).
+$(BUILD)/$(1)/tests/sim_tests: | $$(HOST_PROGRAMS)
 
 $(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
 endef
@@ -130,7 +135,12 @@ HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
 
-HOST_PROGRAMS := $(HOST_SIM_APPS)
+# The firmware as a Linux program on the Agility UDP link (hal/udp/ provides main()).
+FW_UDP_LIBS := $(BUILD)/host/lib/libhal_udp.a $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
+$(BUILD)/host/cassie-fw-udp: $(BUILD)/host/obj/firmware/main.o $(FW_UDP_LIBS)
+	$(L)$(CXX) -o $@ $< -Wl,--start-group $(FW_UDP_LIBS) -Wl,--end-group
+
+HOST_PROGRAMS := $(HOST_SIM_APPS) $(if $(wildcard hal/udp/*.cpp),$(BUILD)/host/cassie-fw-udp)
 .PHONY: host
 host: $(HOST_PROGRAMS)
 
@@ -205,6 +215,10 @@ target-run: $(TARGET_ELF)
 test-build: $(host_TEST_BINS) $(asan_TEST_BINS)
 test: test-build
 	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS)
+
+.PHONY: fuzz
+fuzz: | deps
+	tools/fuzz.sh 60
 
 .PHONY: bench
 bench: host

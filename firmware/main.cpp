@@ -1,6 +1,6 @@
-// The firmware's main loop, shared by the bare-metal target and POSIX programs (the backend is
-// chosen at link time, see hal/hal.hpp). The target's startup code calls firmware_main()
-// directly; hosted programs enter through main().
+// The firmware's main loop, shared by every build: the target's startup code calls
+// firmware_main() after reset, and hosted programs call it from their own main() once they have
+// configured their backend (hal/udp/). The backend is chosen at link time (hal/hal.hpp).
 #include "firmware/firmware.hpp"
 #include "hal/hal.hpp"
 
@@ -17,7 +17,3 @@ int firmware_main() {
   fw::firmware_report();
   return 0;
 }
-
-#if !defined(CASSIE_TARGET_BUILD)
-int main() { return firmware_main(); }
-#endif

@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev                                             # host simulator (host-only)
   coinor-libipopt-dev libopenblas0-serial                   # gait optimizer (host-only)
   valgrind                                                  # benchmarks (callgrind)
+  clang xxd                                                 # make fuzz (libFuzzer)
   gnuplot-nox                                               # figures
 )
 

@@ -55,7 +55,7 @@ void wait_next_tick() {
   if (!g_sim) return;
   g_sim->step(g_pending_command, g_out);
   g_frame_ready = true;
-  if (g_options.on_step != nullptr) g_options.on_step(*g_sim, g_ticks, g_options.hook_context);
+  if (g_options.on_step != nullptr) g_options.on_step(*g_sim, g_out, g_ticks, g_options.hook_context);
   ++g_ticks;
 }
 

@@ -13,8 +13,9 @@
 
 namespace hal::host {
 
-// Called after every simulator step (logging, scripted events). `tick` counts from 0.
-using StepHook = void (*)(host_sim::CassieSim& sim, uint64_t tick, void* context);
+// Called after every simulator step with the frame the robot reports, before the firmware sees
+// it (logging, scripted events, sensor-fault injection may modify `out`). `tick` counts from 0.
+using StepHook = void (*)(host_sim::CassieSim& sim, cassie_udp::CassieOut& out, uint64_t tick, void* context);
 
 struct Options {
   std::string mjcf_xml;              // the simulation model (host_sim/model generator)

@@ -17,7 +17,7 @@ struct Trace {
   double min_pelvis_height_m = 10.0;
 };
 
-void on_step(host_sim::CassieSim& sim, uint64_t /*tick*/, void* context) {
+void on_step(host_sim::CassieSim& sim, cassie_udp::CassieOut& /*out*/, uint64_t /*tick*/, void* context) {
   Trace& trace = *static_cast<Trace*>(context);
   if (trace.estop_at_s >= 0.0 && sim.time_s() >= trace.estop_at_s) {
     double radio[16] = {};

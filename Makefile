@@ -50,6 +50,9 @@ FW_FLAGS := -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-math-errno
 COMMON   := $(CXXSTD) $(WARNINGS) -I. -isystem /usr/include/eigen3 \
             -include firmware/config/eigen_config.hpp -MMD -MP
 MUJOCO_LIBS := -lmujoco
+# IPOPT (host-only: gaits/optimizer/); headers as system headers keep -Wextra clean.
+IPOPT_CFLAGS := -isystem /usr/include/coin -DHAVE_CSTDDEF
+IPOPT_LIBS := -lipopt -llapack -ldmumps_seq -lblas -lgfortran -lquadmath -lm -ldl
 CPPUTEST_LIBS := -lCppUTestExt -lCppUTest
 
 # Host-only paths: compiled without FW_FLAGS (they may use the C++ library freely).
@@ -79,6 +82,11 @@ HOST_SIM_APP_SRCS := $(sort $(wildcard host_sim/apps/*.cpp))
 HOST_SIM_LIB_SRCS := $(filter-out host_sim/apps/%,$(call find_cpp,host_sim))
 HOST_SIM_APPS     := $(patsubst host_sim/apps/%.cpp,$(BUILD)/host/%,$(HOST_SIM_APP_SRCS))
 
+# Gait optimizer (host-only, IPOPT): library + one program per gaits/optimizer/apps/NAME.cpp.
+GAIT_OPT_APP_SRCS := $(sort $(wildcard gaits/optimizer/apps/*.cpp))
+GAIT_OPT_LIB_SRCS := $(filter-out gaits/optimizer/apps/%,$(call find_cpp,gaits/optimizer))
+GAIT_OPT_APPS     := $(patsubst gaits/optimizer/apps/%.cpp,$(BUILD)/host/%,$(GAIT_OPT_APP_SRCS))
+
 TEST_SUPPORT_SRCS := $(call find_cpp,tests/support)
 # Closed-loop suites run the firmware on the in-process MuJoCo backend: their own binary.
 SIM_TEST_SRCS  := $(call find_cpp,tests/integration tests/hal/host)
@@ -86,7 +94,7 @@ UNIT_TEST_SRCS := $(filter-out tests/support/% tests/target/% tests/integration/
                     $(call find_cpp,tests))
 
 obj = $(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(2))
-fw_or_host_flags = $(if $(filter $(HOST_ONLY_PATTERNS),$(1)),,$(FW_FLAGS))
+fw_or_host_flags = $(if $(filter $(HOST_ONLY_PATTERNS),$(1)),$(if $(filter gaits/optimizer/% tests/%,$(1)),$(IPOPT_CFLAGS)),$(FW_FLAGS))
 
 # ---------------------------------------------------------------------------------------------
 # Host variants (host, asan): objects, libraries, test binaries
@@ -98,19 +106,20 @@ $(BUILD)/$(1)/obj/%.o: %.cpp | deps
 
 $(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS))
 $(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS))
+$(BUILD)/$(1)/lib/libgait_optimizer.a: $(call obj,$(1),$(GAIT_OPT_LIB_SRCS))
 $(BUILD)/$(1)/lib/libhal_replay.a: $(call obj,$(1),$(call find_cpp,hal/replay))
 $(BUILD)/$(1)/lib/libhal_host.a: $(call obj,$(1),$(call find_cpp,hal/host))
 $(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
 $(BUILD)/$(1)/lib/libhal_udp.a: $(call obj,$(1),$(call find_cpp,hal/udp))
 
-$(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
+$(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libgait_optimizer.a $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
                   $(BUILD)/$(1)/lib/libcassie_core.a
 $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.a \
                   $(BUILD)/$(1)/lib/libhal_posix.a $(BUILD)/$(1)/lib/libcassie_core.a
 
 $(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS)
 	@mkdir -p $$(@D)
-	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(IPOPT_LIBS) $(CPPUTEST_LIBS)
 
 $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
 	@mkdir -p $$(@D)
@@ -135,12 +144,16 @@ HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
 
+GAIT_OPT_LIBS := $(BUILD)/host/lib/libgait_optimizer.a $(BUILD)/host/lib/libcassie_core.a
+$(GAIT_OPT_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/gaits/optimizer/apps/%.o $(GAIT_OPT_LIBS)
+	$(L)$(CXX) -o $@ $< -Wl,--start-group $(GAIT_OPT_LIBS) -Wl,--end-group $(IPOPT_LIBS)
+
 # The firmware as a Linux program on the Agility UDP link (hal/udp/ provides main()).
 FW_UDP_LIBS := $(BUILD)/host/lib/libhal_udp.a $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
 $(BUILD)/host/cassie-fw-udp: $(BUILD)/host/obj/firmware/main.o $(FW_UDP_LIBS)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(FW_UDP_LIBS) -Wl,--end-group
 
-HOST_PROGRAMS := $(HOST_SIM_APPS) $(if $(wildcard hal/udp/*.cpp),$(BUILD)/host/cassie-fw-udp)
+HOST_PROGRAMS := $(HOST_SIM_APPS) $(GAIT_OPT_APPS) $(if $(wildcard hal/udp/*.cpp),$(BUILD)/host/cassie-fw-udp)
 .PHONY: host
 host: $(HOST_PROGRAMS)
 

@@ -13,6 +13,7 @@ host::Options g_options;
 std::unique_ptr<host_sim::CassieSim> g_sim;
 std::string g_error;
 cassie_udp::CassieUserIn g_pending_command;  // written this tick, applied at the next step
+cassie_udp::CassieUserIn g_applied_command;  // applied at the most recent step
 cassie_udp::CassieOut g_out;
 uint64_t g_ticks = 0;
 uint32_t g_sequence = 0;
@@ -23,12 +24,15 @@ namespace host {
 void configure(const Options& options) { g_options = options; }
 host_sim::CassieSim* simulator() { return g_sim.get(); }
 const std::string& init_error() { return g_error; }
+void drop_frame() { g_frame_ready = false; }
+const cassie_udp::CassieUserIn& last_applied_command() { return g_applied_command; }
 }  // namespace host
 
 Status init() {
   g_error.clear();
   g_sim = host_sim::CassieSim::create(g_options.mjcf_xml, g_options.sim, &g_error);
   g_pending_command = cassie_udp::CassieUserIn{};
+  g_applied_command = cassie_udp::CassieUserIn{};
   g_ticks = 0;
   g_sequence = 0;
   g_frame_ready = false;
@@ -54,6 +58,7 @@ uint32_t now_us() {
 void wait_next_tick() {
   if (!g_sim) return;
   g_sim->step(g_pending_command, g_out);
+  g_applied_command = g_pending_command;
   g_frame_ready = true;
   if (g_options.on_step != nullptr) g_options.on_step(*g_sim, g_out, g_ticks, g_options.hook_context);
   ++g_ticks;

@@ -32,4 +32,12 @@ void configure(const Options& options);
 host_sim::CassieSim* simulator();
 const std::string& init_error();
 
+// Call from the step hook: this step's frame is not delivered (the firmware's read_sensors()
+// returns kNoNewData on the next tick, as for a lost packet). Scenario fault injection.
+void drop_frame();
+
+// The command the simulator applied in its most recent step (what the firmware wrote on the tick
+// before). Zero before the first step. For logs.
+const cassie_udp::CassieUserIn& last_applied_command();
+
 }  // namespace hal::host

@@ -390,15 +390,18 @@ void write_solution(const QpProblem<N, M>& p, const QpWorkspace<N, M>& w, QpStat
 //     columns; d₁ and that entry become R's new column) and go to 2; otherwise drop the blocking
 //     constraint (delete its column of R, re-triangularise by rotations applied to R's rows and J's
 //     columns) and go to 3 with the same p.
-// Each step strictly raises the dual objective (or keeps it, in a degenerate step) so no active
-// set repeats; here the number of adds + drops is bounded by config.max_iterations regardless.
+// In exact arithmetic every full step strictly raises the objective and at most q drops separate
+// two full steps, so the method terminates; zero-length (degenerate) steps and rounding could in
+// principle cycle, hence the bound config.max_iterations on the number of adds + drops.
 // Bounds cost no dense row: nᵀx is a coordinate, d = ±(row of J), and with the variable order
-// explained at detail::factorise their adds and drops touch only the first K columns of J.
+// explained at detail::factorise, while no general row is active, their adds and drops rotate
+// only the first K columns of J (K = number of bounded variables), O(K·N) each instead of O(N²).
 //
 // Hot start. `warm_start` (may be null; may alias &solution.active_set) lists a previous active
 // set. Its constraints are added, bounds first (their variables are placed first in the internal
-// order, which makes each such add rotation-free), then rows, each in the given order, skipping any that does not name a finite bound, repeats
-// a variable or row already added, or is dependent on those added (so any garbage is harmless).
+// order, which makes each such add rotation-free: O(N)), then rows, each in the given order,
+// skipping any that does not name a finite bound, repeats a variable or row already added, or is
+// dependent on those added (so any garbage is harmless).
 // The S-pair conditions are then restored: x and u are computed on that set (solve_on_active_set)
 // and while some u_j < 0 the most negative is dropped and they are recomputed. The dual iteration
 // then starts from this S-pair. If the set was the previous optimum and the problem moved little,
@@ -410,9 +413,11 @@ void write_solution(const QpProblem<N, M>& p, const QpWorkspace<N, M>& w, QpStat
 //  kIterationLimit  the current dual iterate: stationarity and dual feasibility hold exactly as at
 //                   the optimum (a constraint that was being added carries its partial multiplier)
 //                   and the active constraints hold with equality, but some constraint is
-//                   violated. x minimises the objective over a relaxation, so the objective is a
-//                   lower bound on the optimum. active_set is where the iteration stopped: passing
-//                   it back as the next warm start resumes the work.
+//                   violated. By weak duality (multipliers ≥ 0, stationarity) the objective is a
+//                   lower bound on the optimum. active_set is where the iteration stopped:
+//                   passing it back as the next warm start resumes the work. A caller that needs
+//                   a feasible point keeps its previous one (the estimator: the unconstrained or
+//                   previous update) — this x is not one.
 //  kInfeasible      as kIterationLimit, at the point where infeasibility was proven.
 //  kNotConvex, kInvalidInput   x = 0, multipliers 0, objective 0, empty active set.
 // iterations counts adds + drops of the dual iteration; warm_start_changes those of the hot start.

@@ -374,6 +374,58 @@ TEST(QpDualActiveSet, IllConditionedAndBadlyScaledProblemsSatisfyKkt) {
   CHECK(worst <= kKktTol);
 }
 
+// Heavy degeneracy at the 40×32 size: rows that duplicate an earlier row (or its multiple by −2),
+// rows that are sums of two earlier ones, half the bounds and rows passing exactly through the
+// feasible point x̄ (and some intervals of zero width), weakly convex H (smallest eigenvalue down
+// to 0.01) and a far-away unconstrained minimiser: many dependent constraints compete to be active.
+TEST(QpDualActiveSet, HeavilyDegenerate40By32ProblemsSatisfyKkt) {
+  constexpr int N = 40;
+  constexpr int M = 32;
+  static QpProblem<N, M> p;
+  static QpWorkspace<N, M> w;
+  static QpSolution<N, M> s;
+  Rng rng(5150);
+  int non_optimal = 0;
+  KktErrors worst;
+  for (int n = 0; n < kRandomProblems / 5; ++n) {
+    random_spd<N>(rng, p.H, rng.uniform(0.01, 1.0));
+    clear_constraints(p);
+    Eigen::Matrix<double, N, 1> xbar;
+    for (int i = 0; i < N; ++i) xbar(i) = rng.normal();
+    const auto gap = [&]() { return rng.chance(0.5) ? 0.0 : rng.uniform(0.0, 1.0); };
+    for (int i = 0; i < N; ++i) {
+      if (rng.chance(0.5)) {
+        p.lower(i) = xbar(i) - gap();
+        p.upper(i) = xbar(i) + gap();
+      }
+    }
+    for (int j = 0; j < M; ++j) {
+      const int kind = rng.integer(0, 3);
+      if (j > 0 && kind == 0) {
+        p.A.row(j) = p.A.row(rng.integer(0, j - 1)) * (rng.chance(0.5) ? 1.0 : -2.0);
+      } else if (j > 1 && kind == 1) {
+        p.A.row(j) = p.A.row(rng.integer(0, j - 1)) + p.A.row(rng.integer(0, j - 1));
+      } else {
+        for (int i = 0; i < N; ++i) p.A(j, i) = rng.normal();
+      }
+      const double ax = p.A.row(j).dot(xbar);
+      p.b_lower(j) = ax - gap();
+      p.b_upper(j) = rng.chance(0.5) ? kInf : ax + gap();
+    }
+    Eigen::Matrix<double, N, 1> target;
+    for (int i = 0; i < N; ++i) target(i) = xbar(i) + 3.0 * rng.normal();
+    p.g.noalias() = -(p.H * target);
+    if (qp::solve_qp(p, QpConfig{}, w, s) != QpStatus::kOptimal) {
+      ++non_optimal;
+      continue;
+    }
+    worst.include(kkt_errors(p, s));
+  }
+  std::printf("\n  heavily degenerate 40x32: %d not optimal, worst KKT %.1e\n", non_optimal, worst.worst());
+  LONGS_EQUAL(0, non_optimal);
+  CHECK(worst.worst() <= kKktTol);
+}
+
 TEST(QpDualActiveSet, UnconstrainedOptimumInsideTheBoundsIsMinusHInverseG) {
   constexpr int N = kEstimatorN;
   constexpr int M = 3;

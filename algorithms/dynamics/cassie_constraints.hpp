@@ -97,7 +97,6 @@ ConstraintStatus foot_contact_rows(const RigidBodyModel<B, Nq, Nv>& model, const
   const Vector3<S> alpha = angular_bias_acceleration_W(kin, foot_body);
   const Vector3<S> d_dot = w.cross(d);
   const Vector3<S> d_ddot = alpha.cross(d) + w.cross(d_dot);
-  using std::atan2;
   // pitch row: Γ = d_z
   const Vector3<S> pitch_dir(d(1), -d(0), S(0));  // d × e_z
   out.gamma(row + 3) = d(2);
@@ -106,7 +105,7 @@ ConstraintStatus foot_contact_rows(const RigidBodyModel<B, Nq, Nv>& model, const
   // yaw row: Γ = atan2(d_y, d_x)
   Vector3<S> yaw_dir = -d(2) * d;
   yaw_dir(2) += S(1);
-  out.gamma(row + 4) = atan2(d(1), d(0));
+  out.gamma(row + 4) = atan2_generic(d(1), d(0));
   out.J.row(row + 4) = (yaw_dir / rho).transpose().lazyProduct(J_ang);
   const S cross_rate = d(0) * d_dot(1) - d(1) * d_dot(0);
   const S rho_dot = S(2) * (d(0) * d_dot(0) + d(1) * d_dot(1));

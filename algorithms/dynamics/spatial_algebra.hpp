@@ -15,6 +15,7 @@
 // inertia Ī about the frame origin), which is 10 numbers instead of 36 and never divides by m, so
 // massless bodies are fine.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 #include <cmath>
 
 namespace dynamics {

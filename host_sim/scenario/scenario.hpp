@@ -1,0 +1,116 @@
+#pragma once
+// A simulation scenario: what the world, the robot model and the sensors do during one run,
+// described in a small text file (host_sim/scenarios/*.scn) rather than in code. Host-only.
+//
+// File format: one `key value...` statement per line, `#` starts a comment, blank lines are
+// ignored, values are separated by blanks. Times in s, lengths in m, forces in N, angles in degrees
+// (converted to rad here), fractions in [0, 1]. docs/simulation.md lists every key; in short:
+//
+//   name NAME                         default: the file name without .scn
+//   duration SECONDS                  simulated time (> 0)
+//   seed N                            IMU noise and rough terrain (unsigned, fixed → bit-identical reruns)
+//   hold_pelvis on|off                pelvis held by springs (like `cassiesim -h`)
+//   imu_noise on|off                  VN-100 white-noise densities (algorithms/cassie/cassie_sensing.hpp)
+//   log_decimation N                  one log row every N ticks (default 4 = 500 Hz)
+//   terrain flat | slope DEG | rough AMPLITUDE_M [SEED] | step HEIGHT_M X_M
+//   floor_friction MU                 sliding friction of the ground (low-friction floors)
+//   push T FX FY FZ DURATION          force on the pelvis, world frame
+//   radio T CHANNEL VALUE             a radio channel (0..15) takes VALUE from T on
+//   estop T                           = radio T 8 -1
+//   fault nan T DURATION FIELD INDEX  FIELD: gyro accel orientation drive_position drive_velocity
+//                                     drive_torque joint_position joint_velocity
+//   fault imu_invalid T DURATION      the VectorNav reports data_good = false
+//   fault encoder_jump T DURATION drive|joint INDEX OFFSET_RAD
+//   fault frozen T DURATION           the frame content stops changing (the last one is repeated)
+//   fault lost T DURATION             no frame reaches the firmware (in-process backend)
+//   udp_loss FRACTION                 carried for the UDP sim server (cassie-sim --loss)
+//   udp_latency_ms MS                 carried for the UDP sim server
+//   udp_blackout T DURATION           carried for the UDP sim server (cassie-sim --blackout)
+//   mismatch mass|spring|friction SCALE   the simulated robot differs from the firmware's model
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace host_sim {
+
+enum class TerrainKind : uint8_t { kFlat, kSlope, kRough, kStep };
+
+struct Terrain {
+  TerrainKind kind = TerrainKind::kFlat;
+  double slope_rad = 0.0;            // kSlope: floor pitched about world y (uphill towards +x)
+  double rough_amplitude_m = 0.0;    // kRough: peak height of the heightfield above the floor
+  uint64_t rough_seed = 0;           // kRough: 0 = use the scenario seed
+  double step_height_m = 0.0;        // kStep: a box of this height ...
+  double step_x_m = 0.0;             // ... whose edge is at this x (it extends towards +x)
+  double floor_friction = -1.0;      // sliding friction of ground geoms; < 0 = the model's
+};
+
+struct Push {
+  double time_s = 0.0;
+  double force_W_N[3] = {0.0, 0.0, 0.0};
+  double duration_s = 0.0;
+};
+
+struct RadioEvent {
+  double time_s = 0.0;
+  int channel = 0;
+  double value = 0.0;
+};
+
+enum class FaultKind : uint8_t { kNan, kImuInvalid, kEncoderJump, kFrozen, kLost };
+
+enum class SensorField : uint8_t {
+  kGyro, kAccel, kOrientation, kDrivePosition, kDriveVelocity, kDriveTorque, kJointPosition, kJointVelocity,
+};
+
+struct SensorFault {
+  FaultKind kind = FaultKind::kNan;
+  double start_s = 0.0;
+  double duration_s = 0.0;      // active for start_s <= t < start_s + duration_s (t = frame time)
+  SensorField field = SensorField::kGyro;  // kNan, kEncoderJump (kDrivePosition or kJointPosition)
+  int index = 0;                // component (axis, drive or joint index)
+  double offset_rad = 0.0;      // kEncoderJump
+};
+
+// Link parameters for the UDP sim server; the in-process runner only records them.
+struct UdpLink {
+  double loss_fraction = 0.0;
+  double latency_s = 0.0;
+  double blackout_start_s = -1.0;  // < 0 = none
+  double blackout_duration_s = 0.0;
+};
+
+struct ModelMismatch {
+  double mass_scale = 1.0;      // every robot body's mass and inertia
+  double spring_scale = 1.0;    // stiffness of the shin and heel-spring joints
+  double friction_scale = 1.0;  // every geom's friction coefficients
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;           // file it was read from ("" for text)
+  double duration_s = 3.0;
+  uint64_t seed = 1;
+  bool hold_pelvis = false;
+  bool imu_noise = false;
+  int log_decimation = 4;
+  Terrain terrain;
+  std::vector<Push> pushes;
+  std::vector<RadioEvent> radio_events;
+  std::vector<SensorFault> faults;
+  UdpLink udp;
+  ModelMismatch mismatch;
+};
+
+// Parses scenario text. `source` names it in errors ("file:line: message"). On failure returns
+// false, leaves a message in `error` and `scenario` partly filled.
+bool parse_scenario(const std::string& text, const std::string& source, Scenario* scenario, std::string* error);
+
+// Reads and parses a file; the default name is the file name without directory and extension.
+bool load_scenario_file(const std::string& path, Scenario* scenario, std::string* error);
+
+const char* terrain_kind_name(TerrainKind kind);
+const char* fault_kind_name(FaultKind kind);
+const char* sensor_field_name(SensorField field);
+
+}  // namespace host_sim

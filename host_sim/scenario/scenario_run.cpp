@@ -1,0 +1,271 @@
+#include "host_sim/scenario/scenario_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "hal/hal.hpp"
+#include "hal/host/host_backend.hpp"
+#include "host_sim/log/sim_log.hpp"
+#include "host_sim/render/offscreen_renderer.hpp"
+#include "host_sim/render/png_writer.hpp"
+#include "host_sim/scenario/scenario_player.hpp"
+#include "host_sim/scenario/scenario_setup.hpp"
+
+namespace host_sim {
+
+namespace {
+
+struct HookContext {
+  ScenarioPlayer* player = nullptr;
+  cassie_udp::CassieOut delivered{};
+  StepEffects effects;
+  uint64_t frames_dropped = 0;
+};
+
+void on_step(CassieSim& sim, cassie_udp::CassieOut& out, uint64_t /*tick*/, void* context) {
+  HookContext& c = *static_cast<HookContext*>(context);
+  c.effects = c.player->on_step(sim, out);
+  if (c.effects.drop_frame) {
+    hal::host::drop_frame();
+    ++c.frames_dropped;
+  }
+  c.delivered = out;
+}
+
+double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+struct Accumulator {
+  uint64_t n = 0;
+  double sum_us = 0.0, worst_us = 0.0;
+  void add(double us) {
+    ++n;
+    sum_us += us;
+    if (us > worst_us) worst_us = us;
+  }
+};
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\u%04x", ch);
+      out += esc;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult* result, std::string* error) {
+  *result = RunResult{};
+  ScenarioSimSetup setup;
+  if (!scenario_sim_setup(scenario, &setup, error)) return false;
+  ScenarioPlayer player(scenario);
+  HookContext hook;
+  hook.player = &player;
+
+  hal::host::Options backend;
+  backend.mjcf_xml = setup.mjcf;
+  backend.sim = setup.sim;
+  backend.duration_s = scenario.duration_s;
+  backend.on_step = on_step;
+  backend.hook_context = &hook;
+  hal::host::configure(backend);
+  if (hal::init() != hal::Status::kOk) {
+    if (error) *error = "host backend: " + hal::host::init_error();
+    return false;
+  }
+  CassieSim& sim = *hal::host::simulator();
+  if (!prepare_scenario_sim(scenario, sim, error)) return false;
+
+  SimLogWriter log;
+  if (!options.log_path.empty() && !log.open(options.log_path, error)) return false;
+  if (options.log_text != nullptr) *options.log_text += sim_log_header();
+  const int decimation = options.log_decimation > 0 ? options.log_decimation : scenario.log_decimation;
+
+  std::unique_ptr<OffscreenRenderer> renderer;
+  const int pelvis_body = mj_name2id(sim.model(), mjOBJ_BODY, "cassie-pelvis");
+  if (!options.frames_dir.empty()) {
+    renderer = OffscreenRenderer::create(sim.model(), options.frame_width, options.frame_height, &result->render_error);
+  }
+  std::vector<uint8_t> rgb;
+  double next_frame_s = 0.0;
+
+  fw::firmware_init();
+  const fw::Scheduler& scheduler = fw::firmware_scheduler();
+  const int task_count = scheduler.task_count();
+  std::vector<uint32_t> runs_before(task_count);
+  std::vector<Accumulator> by_mask(1u << task_count);
+  Accumulator step_time;
+  result->min_pelvis_height_m = 1e9;
+  result->max_pelvis_height_m = -1e9;
+
+  LogSample sample;
+  sample.firmware_present = true;
+  uint64_t tick = 0;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point loop_start = Clock::now();
+  while (!hal::should_stop()) {
+    const Clock::time_point t0 = Clock::now();
+    hal::wait_next_tick();
+    const Clock::time_point t1 = Clock::now();
+    for (int i = 0; i < task_count; ++i) runs_before[i] = scheduler.stats(i).runs;
+    fw::firmware_tick();
+    const Clock::time_point t2 = Clock::now();
+    unsigned mask = 0;
+    for (int i = 0; i < task_count; ++i) {
+      if (scheduler.stats(i).runs != runs_before[i]) mask |= 1u << i;
+    }
+    by_mask[mask].add(seconds_between(t1, t2) * 1e6);
+    step_time.add(seconds_between(t0, t1) * 1e6);
+
+    const double z = sim.pelvis_truth().p_WB_m[2];
+    result->min_pelvis_height_m = std::fmin(result->min_pelvis_height_m, z);
+    result->max_pelvis_height_m = std::fmax(result->max_pelvis_height_m, z);
+    result->final_pelvis_height_m = z;
+
+    const bool logging = !options.log_path.empty() || options.log_text != nullptr;
+    if (logging && (tick + 1) % static_cast<uint64_t>(decimation) == 0) {
+      fill_log_truth(sim, &sample);
+      sample.tick = tick;
+      sample.out = hook.delivered;
+      sample.frame_delivered = !hook.effects.drop_frame;
+      sample.active_faults = hook.effects.active_faults;
+      sample.mode = static_cast<int>(fw::firmware_supervisor().mode);
+      const hal::SensorFrame& held = fw::firmware_latest_valid_frame();
+      sample.frame_sequence = held.sequence;
+      sample.frames_rejected = fw::firmware_input_stats().frames_rejected;
+      for (int i = 0; i < 4; ++i) sample.fw_q_WB_wxyz[i] = held.imu.q_WI_wxyz[i];
+      for (int i = 0; i < 3; ++i) sample.fw_w_WB_B_rad_s[i] = held.imu.w_WI_I_rad_s[i];
+      const cassie_udp::CassieUserIn& command = hal::host::last_applied_command();
+      for (int i = 0; i < 10; ++i) sample.command_Nm[i] = command.torque[i];
+      log.write(sample);
+      if (options.log_text != nullptr) *options.log_text += format_sim_log_row(sample);
+      ++result->log_rows;
+    }
+    if (renderer && sim.time_s() + 1e-9 >= next_frame_s) {
+      renderer->render(sim.data(), pelvis_body, CameraView{}, &rgb);
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05d.png", result->frames_written);
+      if (!write_png_rgb(options.frames_dir + name, renderer->width(), renderer->height(), rgb.data(), error)) return false;
+      ++result->frames_written;
+      next_frame_s += 1.0 / options.fps;
+    }
+    ++tick;
+  }
+  result->wall_time_s = seconds_between(loop_start, Clock::now());
+  log.close();
+
+  result->sim_steps = tick;
+  result->sim_time_s = sim.time_s();
+  result->real_time_factor = result->wall_time_s > 0.0 ? result->sim_time_s / result->wall_time_s : 0.0;
+  result->sim_step_mean_us = step_time.n ? step_time.sum_us / step_time.n : 0.0;
+  result->sim_step_worst_us = step_time.worst_us;
+  result->fell = result->min_pelvis_height_m < kFallHeight_m;
+  result->supervisor = fw::firmware_supervisor();
+  result->input = fw::firmware_input_stats();
+  result->output = fw::firmware_output_stats();
+  result->frames_dropped = hook.frames_dropped;
+  for (unsigned mask = 0; mask < by_mask.size(); ++mask) {
+    const Accumulator& a = by_mask[mask];
+    if (a.n == 0) continue;
+    TickTiming t;
+    for (int i = 0; i < task_count; ++i) {
+      if (!(mask & (1u << i))) continue;
+      if (!t.tasks.empty()) t.tasks += "+";
+      t.tasks += scheduler.task(i).name;
+    }
+    if (t.tasks.empty()) t.tasks = "(none)";
+    t.ticks = a.n;
+    t.mean_us = a.sum_us / a.n;
+    t.worst_us = a.worst_us;
+    result->tick_timing.push_back(t);
+  }
+  return true;
+}
+
+std::string summary_json(const Scenario& scenario, const RunResult& r) {
+  std::string j = "{\n";
+  auto field = [&](const char* key, const std::string& value, bool last = false) {
+    j += "  " + json_string(key) + ": " + value + (last ? "\n" : ",\n");
+  };
+  field("scenario", json_string(scenario.name));
+  field("source", json_string(scenario.source));
+  field("duration_s", json_number(scenario.duration_s));
+  field("seed", std::to_string(scenario.seed));
+  field("hold_pelvis", scenario.hold_pelvis ? "true" : "false");
+  field("terrain", json_string(terrain_kind_name(scenario.terrain.kind)));
+  field("sim_steps", std::to_string(r.sim_steps));
+  field("sim_time_s", json_number(r.sim_time_s));
+  field("wall_time_s", json_number(r.wall_time_s));
+  field("real_time_factor", json_number(r.real_time_factor));
+  field("sim_step_mean_us", json_number(r.sim_step_mean_us));
+  field("sim_step_worst_us", json_number(r.sim_step_worst_us));
+
+  std::string faults = "{";
+  for (int f = 0; f < fw::kFaultCount; ++f) {
+    faults += (f ? ", " : "") + json_string(fw::fault_name(static_cast<fw::Fault>(f))) + ": " +
+              std::to_string(r.supervisor.fault_count[f]);
+  }
+  faults += "}";
+  const std::string last_fault = r.supervisor.last_fault == fw::Fault::kCount
+                                     ? std::string("null")
+                                     : json_string(fw::fault_name(r.supervisor.last_fault));
+  field("supervisor", "{\"final_mode\": " + json_string(fw::mode_name(r.supervisor.mode)) +
+                          ", \"mode_changes\": " + std::to_string(r.supervisor.mode_changes) +
+                          ", \"last_fault\": " + last_fault + ", \"fault_counts\": " + faults + "}");
+  field("frames", "{\"accepted\": " + std::to_string(r.input.frames_accepted) +
+                      ", \"rejected\": " + std::to_string(r.input.frames_rejected) +
+                      ", \"rejected_non_finite\": " + std::to_string(r.input.rejected_non_finite) +
+                      ", \"rejected_out_of_range\": " + std::to_string(r.input.rejected_out_of_range) +
+                      ", \"rejected_imu\": " + std::to_string(r.input.rejected_imu) +
+                      ", \"ticks_without_frame\": " + std::to_string(r.input.ticks_without_frame) +
+                      ", \"dropped_by_scenario\": " + std::to_string(r.frames_dropped) + "}");
+  field("commands", "{\"sent\": " + std::to_string(r.output.commands_sent) +
+                        ", \"clamped\": " + std::to_string(r.output.commands_clamped) +
+                        ", \"rejected\": " + std::to_string(r.output.commands_rejected) + "}");
+  field("pelvis_height_m", "{\"min\": " + json_number(r.min_pelvis_height_m) + ", \"max\": " +
+                               json_number(r.max_pelvis_height_m) + ", \"final\": " +
+                               json_number(r.final_pelvis_height_m) + "}");
+  field("fell", r.fell ? "true" : "false");
+  field("fall_threshold_m", json_number(kFallHeight_m));
+  std::string timing = "[";
+  for (size_t i = 0; i < r.tick_timing.size(); ++i) {
+    const TickTiming& t = r.tick_timing[i];
+    timing += std::string(i ? ", " : "") + "{\"tasks\": " + json_string(t.tasks) + ", \"ticks\": " +
+              std::to_string(t.ticks) + ", \"mean_us\": " + json_number(t.mean_us) + ", \"worst_us\": " +
+              json_number(t.worst_us) + "}";
+  }
+  field("firmware_tick_wall_us", timing + "]");
+  field("udp", "{\"loss_fraction\": " + json_number(scenario.udp.loss_fraction) + ", \"latency_s\": " +
+                   json_number(scenario.udp.latency_s) + ", \"blackout_start_s\": " +
+                   json_number(scenario.udp.blackout_start_s) + ", \"blackout_duration_s\": " +
+                   json_number(scenario.udp.blackout_duration_s) + "}");
+  field("mismatch", "{\"mass_scale\": " + json_number(scenario.mismatch.mass_scale) + ", \"spring_scale\": " +
+                        json_number(scenario.mismatch.spring_scale) + ", \"friction_scale\": " +
+                        json_number(scenario.mismatch.friction_scale) + "}");
+  field("log_rows", std::to_string(r.log_rows));
+  field("frames_written", std::to_string(r.frames_written), r.render_error.empty());
+  if (!r.render_error.empty()) field("render_error", json_string(r.render_error), true);
+  return j + "}\n";
+}
+
+}  // namespace host_sim

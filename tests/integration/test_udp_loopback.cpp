@@ -235,12 +235,12 @@ void run_pair(Pair& pair, const std::vector<std::string>& sim_args, const std::v
   // --idle-exit only as a safety net: the server is stopped with SIGTERM once the firmware is done.
   std::vector<std::string> s = {"-p", std::to_string(sim_port), "--idle-exit", "10"};
   s.insert(s.end(), sim_args.begin(), sim_args.end());
-  CHECK_TEXT(spawn(pair.sim, sim_program(), s, "sim.txt"), "cannot start cassie-sim");
+  CHECK_TEXT(spawn(pair.sim, sim_program(), s, "sim.txt"), ("cannot start " + sim_program()).c_str());
   CHECK_TEXT(wait_for_output(pair.sim, "waiting for input", 20.0), read_text(pair.sim.output_path).c_str());
 
   std::vector<std::string> f = {"-p", std::to_string(sim_port), "-c", std::to_string(fw_port)};
   f.insert(f.end(), fw_args.begin(), fw_args.end());
-  CHECK_TEXT(spawn(pair.firmware, firmware_program(), f, "fw.txt"), "cannot start cassie-fw-udp");
+  CHECK_TEXT(spawn(pair.firmware, firmware_program(), f, "fw.txt"), ("cannot start " + firmware_program()).c_str());
   const bool fw_ok = wait_exit(pair.firmware, 60.0);
   // Grace for the server to answer the firmware's last command (nobody reads that reply).
   std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -130,11 +130,11 @@ int main(int argc, char** argv) {
     }
     aggregate += summary + (i + 1 < scenarios.size() ? ",\n" : "\n");
     if (plots) plot(dir);
-    std::printf("%-16s %5.2f s  %6.1fx real time  mode %-10s  frames ok %u rejected %u missing %u  pelvis %.3f..%.3f m%s%s\n",
-                scenario.name.c_str(), result.sim_time_s, result.real_time_factor,
+    std::printf("%-16s %5.2f s  %6.1fx real time (%5.1fx per CPU s)  mode %-10s  frames ok %u rejected %u missing %u  pelvis %.3f..%.3f m%s\n",
+                scenario.name.c_str(), result.sim_time_s, result.real_time_factor, result.cpu_real_time_factor,
                 fw::mode_name(result.supervisor.mode), result.input.frames_accepted, result.input.frames_rejected,
                 result.input.ticks_without_frame, result.min_pelvis_height_m, result.max_pelvis_height_m,
-                result.fell ? "  FELL" : "", result.frames_written ? "" : "");
+                result.fell ? "  FELL" : "");
     if (!result.render_error.empty()) std::fprintf(stderr, "cassie-run: no frames: %s\n", result.render_error.c_str());
     if (result.frames_written) std::printf("%d frames in %s\n", result.frames_written, frames_dir.c_str());
   }

@@ -34,6 +34,7 @@ std::unique_ptr<OffscreenRenderer> OffscreenRenderer::create(mjModel* model, int
   auto create_context = reinterpret_cast<CreateContextExt>(dlsym(r->library_, "OSMesaCreateContextExt"));
   auto make_current = reinterpret_cast<MakeCurrent>(dlsym(r->library_, "OSMesaMakeCurrent"));
   r->destroy_context_ = reinterpret_cast<DestroyContext>(dlsym(r->library_, "OSMesaDestroyContext"));
+  r->make_current_ = make_current;
   if (create_context == nullptr || make_current == nullptr || r->destroy_context_ == nullptr) {
     if (error) *error = "render: libOSMesa lacks OSMesaCreateContextExt/MakeCurrent/DestroyContext";
     return nullptr;
@@ -91,7 +92,10 @@ std::unique_ptr<OffscreenRenderer> OffscreenRenderer::create(mjModel* model, int
 OffscreenRenderer::~OffscreenRenderer() {
   if (context_made_) mjr_freeContext(&context_gl_);
   if (scene_made_) mjv_freeScene(&scene_);
-  if (context_ != nullptr && destroy_context_ != nullptr) destroy_context_(context_);
+  if (context_ != nullptr && destroy_context_ != nullptr) {
+    make_current_(nullptr, nullptr, 0, 0, 0);  // unbind first, so the framebuffer is released too
+    destroy_context_(context_);
+  }
   // The library stays loaded: MuJoCo's GL loader keeps function pointers into it.
 }
 

@@ -45,6 +45,7 @@ class OffscreenRenderer {
   void* library_ = nullptr;
   void* context_ = nullptr;
   void (*destroy_context_)(void*) = nullptr;
+  unsigned char (*make_current_)(void*, void*, unsigned, int, int) = nullptr;
   std::vector<uint8_t> color_buffer_;  // OSMesa's default framebuffer (unused: we draw offscreen)
   std::vector<uint8_t> flipped_;
   std::vector<float> geom_rgba_;       // per model geom, the colour used in renders

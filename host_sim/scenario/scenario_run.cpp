@@ -1,6 +1,7 @@
 #include "host_sim/scenario/scenario_run.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -32,6 +33,12 @@ void on_step(CassieSim& sim, cassie_udp::CassieOut& out, uint64_t /*tick*/, void
     ++c.frames_dropped;
   }
   c.delivered = out;
+}
+
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -123,6 +130,7 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
   uint64_t tick = 0;
   using Clock = std::chrono::steady_clock;
   const Clock::time_point loop_start = Clock::now();
+  const double cpu_start = process_cpu_s();
   while (!hal::should_stop()) {
     const Clock::time_point t0 = Clock::now();
     hal::wait_next_tick();
@@ -172,11 +180,13 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
     ++tick;
   }
   result->wall_time_s = seconds_between(loop_start, Clock::now());
+  result->cpu_time_s = process_cpu_s() - cpu_start;
   log.close();
 
   result->sim_steps = tick;
   result->sim_time_s = sim.time_s();
   result->real_time_factor = result->wall_time_s > 0.0 ? result->sim_time_s / result->wall_time_s : 0.0;
+  result->cpu_real_time_factor = result->cpu_time_s > 0.0 ? result->sim_time_s / result->cpu_time_s : 0.0;
   result->sim_step_mean_us = step_time.n ? step_time.sum_us / step_time.n : 0.0;
   result->sim_step_worst_us = step_time.worst_us;
   result->fell = result->min_pelvis_height_m < kFallHeight_m;
@@ -217,6 +227,8 @@ std::string summary_json(const Scenario& scenario, const RunResult& r) {
   field("sim_time_s", json_number(r.sim_time_s));
   field("wall_time_s", json_number(r.wall_time_s));
   field("real_time_factor", json_number(r.real_time_factor));
+  field("cpu_time_s", json_number(r.cpu_time_s));
+  field("cpu_real_time_factor", json_number(r.cpu_real_time_factor));
   field("sim_step_mean_us", json_number(r.sim_step_mean_us));
   field("sim_step_worst_us", json_number(r.sim_step_worst_us));
 

@@ -39,6 +39,8 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;       // the whole loop: simulator, firmware, logging, rendering
   double real_time_factor = 0.0;  // sim_time_s / wall_time_s
+  double cpu_time_s = 0.0;        // process CPU time of the loop (insensitive to other load)
+  double cpu_real_time_factor = 0.0;  // sim_time_s / cpu_time_s
   double sim_step_mean_us = 0.0;  // simulator step + scenario hook (hal::wait_next_tick)
   double sim_step_worst_us = 0.0;
   double min_pelvis_height_m = 0.0;

@@ -1,15 +1,15 @@
 // Benchmark of the dual active-set QP solver (algorithms/qp/qp_dual_active_set.hpp).
 //
-//   build/host/bench_qp [repetitions]     (default 50)
+//   build/host/bench_qp [repetitions [line]]     (default 50 repetitions, all six lines)
 //
 // Solves a fixed, seeded set of problems of two sizes — the estimator's (27 variables, a box on
 // the 6 contact coordinates, no general rows) and a 40-variable × 32-row one — cold, and as a
 // drifting sequence both cold and hot-started from the previous active set, `repetitions` times
 // each, and prints the mean µs per solve and the mean adds + drops. For instruction counts run one
-// repetition under callgrind and read the inclusive cost of qp::solve_qp:
-//   valgrind --tool=callgrind --callgrind-out-file=build/bench/qp.callgrind build/host/bench_qp 1
-//   callgrind_annotate --inclusive=yes build/bench/qp.callgrind | grep solve_qp
-// (the program prints the number of solve_qp calls it made, to divide by).
+// repetition of one line (1..6, in the printed order) under callgrind and divide the inclusive
+// cost of qp::solve_qp by the number of calls the program prints:
+//   valgrind --tool=callgrind --callgrind-out-file=build/bench/qp.callgrind build/host/bench_qp 1 3
+//   callgrind_annotate --inclusive=yes build/bench/qp.callgrind | grep 'qp::solve_qp<'
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
@@ -136,8 +136,9 @@ ProblemSet<40, 32> g_large_drift;
 
 int main(int argc, char** argv) {
   const int repetitions = argc > 1 ? std::atoi(argv[1]) : 50;
-  if (repetitions < 1) {
-    std::fprintf(stderr, "usage: %s [repetitions >= 1]\n", argv[0]);
+  const int only = argc > 2 ? std::atoi(argv[2]) : 0;
+  if (repetitions < 1 || only < 0 || only > 6) {
+    std::fprintf(stderr, "usage: %s [repetitions >= 1 [line 1..6]]\n", argv[0]);
     return 2;
   }
   make_set(1, false, kContactCoords, 6, g_estimator_random);
@@ -147,12 +148,13 @@ int main(int argc, char** argv) {
   Eigen::internal::set_is_malloc_allowed(false);  // the solver must not allocate (asserts if it does)
   std::printf("bench_qp: %d repetitions of %d problems per line (workspace %zu B and %zu B)\n",
               repetitions, kProblemsPerSet, sizeof(qp::QpWorkspace<27, 0>), sizeof(qp::QpWorkspace<40, 32>));
-  print("27 vars, box on 6: random, cold", run(g_estimator_random, false, repetitions));
-  print("27 vars, box on 6: drifting, cold", run(g_estimator_drift, false, repetitions));
-  print("27 vars, box on 6: drifting, hot start", run(g_estimator_drift, true, repetitions));
-  print("40 vars x 32 rows: random, cold", run(g_large_random, false, repetitions));
-  print("40 vars x 32 rows: drifting, cold", run(g_large_drift, false, repetitions));
-  print("40 vars x 32 rows: drifting, hot start", run(g_large_drift, true, repetitions));
+  const auto want = [only](int line) { return only == 0 || only == line; };
+  if (want(1)) print("27 vars, box on 6: random, cold", run(g_estimator_random, false, repetitions));
+  if (want(2)) print("27 vars, box on 6: drifting, cold", run(g_estimator_drift, false, repetitions));
+  if (want(3)) print("27 vars, box on 6: drifting, hot start", run(g_estimator_drift, true, repetitions));
+  if (want(4)) print("40 vars x 32 rows: random, cold", run(g_large_random, false, repetitions));
+  if (want(5)) print("40 vars x 32 rows: drifting, cold", run(g_large_drift, false, repetitions));
+  if (want(6)) print("40 vars x 32 rows: drifting, hot start", run(g_large_drift, true, repetitions));
   std::printf("solve_qp calls: %ld\n", g_solve_calls);
   return 0;
 }

@@ -125,9 +125,6 @@ $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_S
 	@mkdir -p $$(@D)
 	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_SIM_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
-# Closed-loop suites also start the host programs (UDP loopback tests).
-$(BUILD)/$(1)/tests/sim_tests: | $$(HOST_PROGRAMS)
-
 $(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
 endef
 $(eval $(call host_variant,host))
@@ -154,6 +151,8 @@ $(BUILD)/host/cassie-fw-udp: $(BUILD)/host/obj/firmware/main.o $(FW_UDP_LIBS)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(FW_UDP_LIBS) -Wl,--end-group
 
 HOST_PROGRAMS := $(HOST_SIM_APPS) $(GAIT_OPT_APPS) $(if $(wildcard hal/udp/*.cpp),$(BUILD)/host/cassie-fw-udp)
+# Closed-loop suites also start host programs (UDP loopback tests).
+$(BUILD)/host/tests/sim_tests $(BUILD)/asan/tests/sim_tests: | $(HOST_PROGRAMS)
 .PHONY: host
 host: $(HOST_PROGRAMS)
 

@@ -5,7 +5,8 @@
 //   hal/target/   bare-metal Cortex-M7 (SysTick clock, semihosting console)
 //   hal/replay/   deterministic replay of recorded frames with a loopback of commands (tests)
 //   hal/host/     in-process MuJoCo simulation, lockstep
-//   hal/posix/    Agility UDP protocol over POSIX sockets (robot or any protocol simulator)
+//   hal/udp/      Agility UDP protocol over POSIX sockets (robot or any protocol simulator);
+//                 hal/posix/ holds what hosted backends share (console, assert, sockets)
 //
 // Timing contract: wait_next_tick() returns once per 500 µs base tick (or, in lockstep backends,
 // once the next sensor frame is available); read_sensors() then yields that tick's newest frame.

@@ -3,7 +3,7 @@
 //   flat   the generated floor plane;
 //   slope  the floor plane tilted about world y (uphill towards +x), still through the origin so
 //          the robot starts with its feet where they were;
-//   rough  a heightfield (10 m × 10 m, 5 cm cells) of smooth random bumps of the given amplitude,
+//   rough  a heightfield (10 m × 10 m, 10 cm cells) of smooth random bumps of the given amplitude,
 //          flat within 0.4 m of the origin (the start), the plane lowered 2 cm beneath it; the
 //          heights are written into the compiled model by fill_terrain_heightfield();
 //   step   a box of the given height whose edge is at x (it extends 5 m towards +x);
@@ -24,7 +24,7 @@ namespace host_sim {
 constexpr const char* kRoughTerrainName = "terrain-rough";  // hfield asset and geom
 constexpr const char* kStepTerrainName = "terrain-step";    // box geom
 constexpr double kRoughHalfSize_m = 5.0;
-constexpr int kRoughSamples = 201;                          // per side: 5 cm cells
+constexpr int kRoughSamples = 101;                          // per side: 10 cm cells
 constexpr double kRoughFlatRadius_m = 0.4;
 constexpr double kRoughBumpSpacing_m = 0.25;
 

@@ -110,13 +110,16 @@ TEST(ScenarioTerrain, RoughHeightfieldSamplesTheTerrainFunctionFromTheSeed) {
   CHECK(hfield >= 0);
   LONGS_EQUAL(host_sim::kRoughSamples, m->hfield_nrow[hfield]);
   // At lattice points MuJoCo's surface is the stored sample: compare with the terrain function.
+  // The rays pass just beside each lattice point, off the cell diagonal (a ray exactly along a
+  // triangle edge can slip between MuJoCo's two triangles); the slope is < 1, so the surface
+  // there differs from the sample by < 1e-6 m.
   const double cell = 2.0 * host_sim::kRoughHalfSize_m / (host_sim::kRoughSamples - 1);
   double highest = 0.0;
   for (int k = 0; k < 40; ++k) {
     const double x = cell * (7 * k % 61 - 30);
     const double y = cell * (11 * k % 53 - 26);
     const double expected = host_sim::rough_terrain_height_m(x, y, 0.05, 5);
-    DOUBLES_EQUAL(expected, ground_height(*sim, x + 1e-9, y + 1e-9), 1e-6);
+    DOUBLES_EQUAL(expected, ground_height(*sim, x + 3e-7, y + 1e-7), 1e-6);
     highest = std::fmax(highest, expected);
   }
   CHECK(highest > 0.02);

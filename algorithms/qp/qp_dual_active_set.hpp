@@ -443,6 +443,11 @@ QpStatus solve_qp(const QpProblem<N, M>& problem, const QpConfig& config,
     solution.active_set.count = 0;
     return status;
   };
+  const auto bad_tolerance = [](double t) { return !(t >= 0.0) || !std::isfinite(t); };
+  if (bad_tolerance(config.feasibility_tolerance) || bad_tolerance(config.dependence_tolerance) ||
+      bad_tolerance(config.pivot_tolerance)) {
+    return fail(QpStatus::kInvalidInput);
+  }
   if (!detail::load_problem(problem, w)) return fail(QpStatus::kInvalidInput);
   if (!detail::factorise(problem, config, w)) return fail(QpStatus::kNotConvex);
 

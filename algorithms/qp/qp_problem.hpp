@@ -24,7 +24,8 @@ enum class QpStatus : uint8_t {
   kIterationLimit,  // config.max_iterations active-set changes were not enough (see the solver)
   kInfeasible,      // the constraints have no common point (detected by the dual method)
   kNotConvex,       // H is not (numerically) positive definite: its Cholesky factorisation failed
-  kInvalidInput,    // a non-finite H, g or A; a NaN bound; lower > upper; lower = +∞; upper = −∞
+  kInvalidInput,    // a non-finite H, g or A; a NaN bound; lower > upper; lower = +∞; upper = −∞;
+                    // a negative or non-finite tolerance in QpConfig
 };
 
 constexpr const char* qp_status_name(QpStatus status) {

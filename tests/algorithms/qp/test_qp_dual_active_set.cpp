@@ -576,6 +576,12 @@ TEST(QpDualActiveSet, BadDataIsInvalidInput) {
   p = good; p.b_upper(0) = nan; expect_invalid("NaN row bound");
   p = good; p.lower(2) = kInf; expect_invalid("lower = +inf");
   p = good; p.b_upper(1) = -kInf; expect_invalid("b_upper = -inf");
+  QpConfig bad_config;
+  bad_config.feasibility_tolerance = -1.0;
+  CHECK(qp::solve_qp(good, bad_config, w, s) == QpStatus::kInvalidInput);
+  bad_config = QpConfig{};
+  bad_config.dependence_tolerance = nan;
+  CHECK(qp::solve_qp(good, bad_config, w, s) == QpStatus::kInvalidInput);
 }
 
 TEST(QpDualActiveSet, IndefiniteOrSingularHessianIsNotConvex) {

@@ -284,7 +284,8 @@ bool factorise(const QpProblem<N, M>& p, const QpConfig& config, QpWorkspace<N, 
     for (int k = c; k < N; ++k) {
       const double v = w.J(k, c) / w.Lt(k, k);
       w.J(k, c) = v;
-      for (int i = k + 1; i < N; ++i) w.J(i, c) -= v * w.Lt(i, k);
+      const int below = N - 1 - k;
+      w.J.col(c).tail(below) -= v * w.Lt.col(k).tail(below);
     }
   }
   return true;

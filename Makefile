@@ -6,7 +6,8 @@
 #   make target-run   boot the image in QEMU (mps2-an500), print task statistics, exit 0
 #   make test         build and run every test suite, plain and with ASan/UBSan
 #   make bench        benchmarks (callgrind instruction counts, µs per tick) -> build/bench/
-#   make sim          the host simulation (see README for what it runs today)
+#   make sim          the closed-loop host simulation of every scenario -> build/sim/
+#   make video        an MP4 of a scenario, rendered headless (OSMesa) -> build/video/
 #   make fuzz         coverage-guided fuzzing of the Agility UDP decoders, 60 s (libFuzzer)
 #   make clean        remove build/
 #
@@ -141,7 +142,7 @@ HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
 
-GAIT_OPT_LIBS := $(BUILD)/host/lib/libgait_optimizer.a $(BUILD)/host/lib/libcassie_core.a
+GAIT_OPT_LIBS := $(BUILD)/host/lib/libgait_optimizer.a $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
 $(GAIT_OPT_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/gaits/optimizer/apps/%.o $(GAIT_OPT_LIBS)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(GAIT_OPT_LIBS) -Wl,--end-group $(IPOPT_LIBS)
 
@@ -236,11 +237,16 @@ fuzz: | deps
 bench: host
 	@tools/bench.sh
 
-.PHONY: sim
-sim: host target
-	@echo "make sim: the MuJoCo simulator and walking controller are not built yet (see README);"
-	@echo "running the firmware image in QEMU instead."
-	$(MAKE) --no-print-directory target-run
+.PHONY: sim video
+# Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo):
+# build/sim/<name>/{log.csv,summary.json,*.png} and build/sim/summary.json over all of them.
+sim: host
+	build/host/cassie-run host_sim/scenarios/*.scn --out $(BUILD)/sim
+
+video: host
+	rm -rf $(BUILD)/video/frames
+	build/host/cassie-run host_sim/scenarios/drop_unpowered.scn --out $(BUILD)/video --frames $(BUILD)/video/frames --fps 30 --no-plots
+	tools/make_video.sh $(BUILD)/video/frames $(BUILD)/video/drop_unpowered.mp4 30
 
 # ---------------------------------------------------------------------------------------------
 .PHONY: deps clean

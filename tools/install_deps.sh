@@ -13,6 +13,7 @@ packages=(
   valgrind                                                  # benchmarks (callgrind)
   clang xxd                                                 # make fuzz (libFuzzer)
   gnuplot-nox                                               # figures
+  libosmesa6 ffmpeg                                         # headless rendering, make video
 )
 
 missing=()

@@ -131,7 +131,7 @@ void add_pelvis(RigidBodyModel<B, Nq, Nv>& model) {
 
 // The 22-DOF full model. Returns kOk unless the table and the q layout disagree.
 inline ModelStatus make_cassie_full_model(CassieFullModel& model) {
-  model = CassieFullModel();
+  for (Body& body : model.bodies) body = Body();
   model.num_bodies = CassieModelTraits<CassieModelKind::kFull>::kBodies;
   cassie_detail::add_pelvis(model);
   for (cassie::LegSide side : {cassie::LegSide::kLeft, cassie::LegSide::kRight}) {
@@ -142,7 +142,7 @@ inline ModelStatus make_cassie_full_model(CassieFullModel& model) {
 
 // The 18-DOF simple model (shin and heel spring welded).
 inline ModelStatus make_cassie_simple_model(CassieSimpleModel& model) {
-  model = CassieSimpleModel();
+  for (Body& body : model.bodies) body = Body();
   model.num_bodies = CassieModelTraits<CassieModelKind::kSimple>::kBodies;
   cassie_detail::add_pelvis(model);
   for (cassie::LegSide side : {cassie::LegSide::kLeft, cassie::LegSide::kRight}) {

@@ -36,6 +36,8 @@ struct LegGeometry {
   Eigen::Vector3d toe_foot_m;                    // foot capsule end points, foot frame
   Eigen::Vector3d heel_foot_m;
   double achilles_length_m;
+  double mass_kg[kNumLegJoints];             // lumped 22-DOF tree inertials (reduced_model_tree.hpp)
+  Eigen::Vector3d com_m[kNumLegJoints];      // body frame
 };
 
 inline LegGeometry make_leg_geometry(LegSide side) {
@@ -47,6 +49,8 @@ inline LegGeometry make_leg_geometry(LegSide side) {
     g.p_parent_m[j] = to_eigen(tree.body[j].pos_m);
     g.R_parent[j] = to_eigen(to_matrix(tree.body[j].quat));
     g.ref_rad[j] = tree.body[j].ref_rad;
+    g.mass_kg[j] = tree.body[j].inertial.mass_kg;
+    g.com_m[j] = to_eigen(tree.body[j].inertial.com_m);
   }
   g.achilles_ball_hip_pitch_m = to_eigen(achilles_ball_in_hip_pitch(side));
   g.achilles_point_heel_spring_m = to_eigen(achilles_point_in_heel_spring(side));

@@ -5,5 +5,7 @@
 namespace {
 const bool g_models_loaded = cassie_test::model(cassie_test::Model::kSimulation) != nullptr &&
                              cassie_test::model(cassie_test::Model::kFullReduced) != nullptr &&
-                             cassie_test::model(cassie_test::Model::kSimpleReduced) != nullptr;
+                             cassie_test::model(cassie_test::Model::kSimpleReduced) != nullptr &&
+                             cassie_test::scratch_data(cassie_test::Model::kSimulation) != nullptr &&
+                             cassie_test::scratch_data(cassie_test::Model::kFullReduced) != nullptr;
 }  // namespace

@@ -28,6 +28,14 @@ inline const mjModel* model(Model which) {
   return models[i];
 }
 
+// One scratch mjData per model for reference computations (created with the models; not per test).
+inline mjData* scratch_data(Model which) {
+  static mjData* data[3] = {nullptr, nullptr, nullptr};
+  const int i = static_cast<int>(which);
+  if (data[i] == nullptr && model(which) != nullptr) data[i] = mj_makeData(model(which));
+  return data[i];
+}
+
 inline std::string leg_name(cassie::LegSide side, const char* name) {
   return std::string(cassie::side_prefix(side)) + name;
 }

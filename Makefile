@@ -95,6 +95,14 @@ UNIT_TEST_SRCS := $(filter-out tests/support/% tests/target/% tests/integration/
                     $(call find_cpp,tests))
 
 obj = $(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(2))
+
+# A file that holds a list of names and changes only when the list does: depending on it makes a
+# library or test binary rebuild when a source file is added or removed (not only when one changes).
+list_file = $(BUILD)/lists/$(subst /,_,$(1)).list
+define write_list
+$(shell mkdir -p $(BUILD)/lists; f='$(call list_file,$(1))'; n='$(sort $(2))'; \
+        [ -f "$$f" ] && [ "$$(cat "$$f")" = "$$n" ] || printf '%s' "$$n" > "$$f")
+endef
 fw_or_host_flags = $(if $(filter $(HOST_ONLY_PATTERNS),$(1)),$(if $(filter gaits/optimizer/% tests/%,$(1)),$(IPOPT_CFLAGS)),$(FW_FLAGS))
 
 # ---------------------------------------------------------------------------------------------
@@ -105,9 +113,14 @@ $(BUILD)/$(1)/obj/%.o: %.cpp | deps
 	@mkdir -p $$(@D)
 	$$(Q)$$(CXX) $$(COMMON) $$(VARIANT_FLAGS_$(1)) $$(call fw_or_host_flags,$$<) -c $$< -o $$@
 
-$(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS))
-$(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS))
-$(BUILD)/$(1)/lib/libgait_optimizer.a: $(call obj,$(1),$(GAIT_OPT_LIB_SRCS))
+$(call write_list,$(1)_core,$(CORE_SRCS))
+$(call write_list,$(1)_host_sim,$(HOST_SIM_LIB_SRCS))
+$(call write_list,$(1)_gait_optimizer,$(GAIT_OPT_LIB_SRCS))
+$(call write_list,$(1)_unit_tests,$(UNIT_TEST_SRCS))
+$(call write_list,$(1)_sim_tests,$(SIM_TEST_SRCS))
+$(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS)) $(call list_file,$(1)_core)
+$(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS)) $(call list_file,$(1)_host_sim)
+$(BUILD)/$(1)/lib/libgait_optimizer.a: $(call obj,$(1),$(GAIT_OPT_LIB_SRCS)) $(call list_file,$(1)_gait_optimizer)
 $(BUILD)/$(1)/lib/libhal_replay.a: $(call obj,$(1),$(call find_cpp,hal/replay))
 $(BUILD)/$(1)/lib/libhal_host.a: $(call obj,$(1),$(call find_cpp,hal/host))
 $(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
@@ -118,11 +131,11 @@ $(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libgait_optimizer.a $(BUILD)/$(1)/lib/libhos
 $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.a \
                   $(BUILD)/$(1)/lib/libhal_posix.a $(BUILD)/$(1)/lib/libcassie_core.a
 
-$(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS)
+$(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS) $(call list_file,$(1)_unit_tests)
 	@mkdir -p $$(@D)
 	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(IPOPT_LIBS) $(CPPUTEST_LIBS)
 
-$(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS)
+$(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS) $(call list_file,$(1)_sim_tests)
 	@mkdir -p $$(@D)
 	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_SIM_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
@@ -134,7 +147,7 @@ $(eval $(call host_variant,asan))
 $(BUILD)/%.a:
 	@mkdir -p $(@D)
 	@rm -f $@
-	@ar rcs $@ $^
+	@ar rcs $@ $(filter %.o,$^)
 
 # Host programs --------------------------------------------------------------------------------
 HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a \

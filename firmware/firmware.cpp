@@ -3,6 +3,7 @@
 #include "firmware/firmware.hpp"
 
 #include "firmware/command_gate.hpp"
+#include "firmware/estimator_stage.hpp"
 #include "firmware/firmware_config.hpp"
 #include "firmware/sensor_validation.hpp"
 #include "firmware/text_format.hpp"
@@ -16,16 +17,6 @@ namespace fw {
 
 namespace {
 
-// Attitude published by the estimator task for the controller. World-from-pelvis orientation and
-// the pelvis angular rate in the pelvis frame (IMU axes = pelvis axes).
-// The contact-aided EKF of issue 5 replaces this stage's body; its interface to control stays.
-struct Estimate {
-  double q_WB_wxyz[4] = {1.0, 0.0, 0.0, 0.0};
-  double w_WB_B_rad_s[3] = {0.0, 0.0, 0.0};
-  uint32_t source_sequence = 0;  // sensor frame the estimate was made from
-  bool valid = false;
-};
-
 hal::SensorFrame g_incoming;      // scratch for hal::read_sensors
 hal::SensorFrame g_latest_valid;  // the frame every task uses this tick
 bool g_have_valid_frame = false;
@@ -34,6 +25,7 @@ InputStats g_input;
 OutputStats g_output;
 SupervisorState g_supervisor;
 Estimate g_estimate;
+ImuAccumulator g_imu_since_estimate;
 hal::CommandFrame g_command;
 
 // Sensor input: accept the newest frame if it is plausible, otherwise keep the last valid one;
@@ -47,6 +39,7 @@ void sensor_input_task() {
     if (check == FrameCheck::kValid) {
       g_latest_valid = g_incoming;
       g_have_valid_frame = true;
+      imu_accumulate(g_imu_since_estimate, g_latest_valid.imu);
       accepted = true;
       ++g_input.frames_accepted;
     } else {
@@ -80,14 +73,12 @@ void sensor_input_task() {
   }
 }
 
-// Estimator (500 Hz): attitude and rate from the IMU's own filter, for now.
+// Estimator (500 Hz): the contact-aided EKF on the newest valid frame (estimator_stage.hpp).
 void estimator_task() {
   if (!g_have_valid_frame) return;
-  const hal::ImuSample& imu = g_latest_valid.imu;
-  for (int i = 0; i < 4; ++i) g_estimate.q_WB_wxyz[i] = imu.q_WI_wxyz[i];
-  for (int i = 0; i < 3; ++i) g_estimate.w_WB_B_rad_s[i] = imu.w_WI_I_rad_s[i];
-  g_estimate.source_sequence = g_latest_valid.sequence;
-  g_estimate.valid = true;
+  if (estimator_run(g_latest_valid, g_imu_since_estimate, g_estimate) == EstimatorResult::kDiverged) {
+    supervisor_raise(g_supervisor, Fault::kEstimatorDivergence);
+  }
 }
 
 // Control (2 kHz): the walking controller (roadmap) fills `request`; until then it asks for zero
@@ -134,6 +125,8 @@ void firmware_init() {
   g_input = InputStats{};
   g_output = OutputStats{};
   g_estimate = Estimate{};
+  g_imu_since_estimate = ImuAccumulator{};
+  estimator_reset();
   g_have_valid_frame = false;
   g_estop_engaged = false;
   g_latest_valid = hal::SensorFrame{};
@@ -148,6 +141,7 @@ const SupervisorState& firmware_supervisor() { return g_supervisor; }
 const InputStats& firmware_input_stats() { return g_input; }
 const OutputStats& firmware_output_stats() { return g_output; }
 const hal::SensorFrame& firmware_latest_valid_frame() { return g_latest_valid; }
+const Estimate& firmware_estimate() { return g_estimate; }
 
 void firmware_report() {
   char storage[160];

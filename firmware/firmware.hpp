@@ -8,6 +8,7 @@
 //   fw::firmware_report();
 #include <cstdint>
 
+#include "firmware/estimator_stage.hpp"
 #include "firmware/scheduler.hpp"
 #include "firmware/supervisor.hpp"
 #include "hal/sensor_frame.hpp"
@@ -43,5 +44,6 @@ const SupervisorState& firmware_supervisor();
 const InputStats& firmware_input_stats();
 const OutputStats& firmware_output_stats();
 const hal::SensorFrame& firmware_latest_valid_frame();
+const Estimate& firmware_estimate();
 
 }  // namespace fw

@@ -1,9 +1,9 @@
 #include "algorithms/estimation/contact_ekf.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 
+#include "algorithms/dynamics/dense_cholesky.hpp"
 #include "algorithms/estimation/so3.hpp"
 
 namespace estimation {
@@ -13,6 +13,17 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Below this force the drift bound a/F̄ is meaninglessly large: the leg is not pressing.
 constexpr double kMinDriftForce_N = 1.0;
+
+// Solves A X = B for symmetric positive definite A (B overwritten by X). Our own fixed-size
+// Cholesky: Eigen's LLT::solve with a matrix right-hand side goes through triangular_solve_matrix,
+// whose scratch buffers fall back to malloc on targets without alloca (the heap check caught it).
+template <int N, int M>
+bool spd_solve(Eigen::Matrix<double, N, N> A, Eigen::Matrix<double, N, M>& B) {
+  if (dynamics::cholesky_factor(A) != dynamics::CholeskyStatus::kOk) return false;
+  dynamics::solve_lower(A, B);
+  dynamics::solve_lower_transpose(A, B);
+  return true;
+}
 
 template <typename Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& m) {
@@ -233,9 +244,9 @@ EkfStatus ekf_update(const EkfConfig& config, const ImuMeasurement& imu, const L
     if (!legs[leg].in_contact) continue;
     const int row = 6 * leg;
     const Eigen::Matrix<double, 6, 6> S_leg = w.S.block<6, 6>(row, row);
-    const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(S_leg);
     const Eigen::Matrix<double, 6, 1> y_leg = w.y.segment<6>(row);
-    const double chi2 = llt.info() == Eigen::Success ? y_leg.dot(llt.solve(y_leg)) : kInf;
+    Eigen::Matrix<double, 6, 1> S_inv_y = y_leg;
+    const double chi2 = spd_solve<6, 1>(S_leg, S_inv_y) ? y_leg.dot(S_inv_y) : kInf;
     r.leg_chi2[leg] = chi2;
     if (chi2 > config.gate_chi2 || touchdown[leg]) {
       // A touchdown's measurement is what the point was just set from: it carries no news.
@@ -256,13 +267,13 @@ EkfStatus ekf_update(const EkfConfig& config, const ImuMeasurement& imu, const L
   }
   if (legs_used == 0) return EkfStatus::kOk;
 
-  const Eigen::LLT<Eigen::Matrix<double, kMeasurementDim, kMeasurementDim>> llt_S(w.S);
-  if (llt_S.info() != Eigen::Success) {
+  // K = P Hᵀ S⁻¹, from S Kᵀ = (P Hᵀ)ᵀ (S symmetric).
+  w.Kt = w.PHt.transpose();
+  if (!spd_solve<kMeasurementDim, kErrorDim>(w.S, w.Kt)) {
     ++s.counters.rejected_inputs;
     return EkfStatus::kRejectedInput;
   }
-  w.S_inv = llt_S.solve(Eigen::Matrix<double, kMeasurementDim, kMeasurementDim>::Identity());
-  w.K.noalias() = w.PHt.lazyProduct(w.S_inv);
+  w.K = w.Kt.transpose();
   w.dx.noalias() = w.K.lazyProduct(w.y);
   r.unconstrained_dx = w.dx;
 
@@ -296,18 +307,17 @@ EkfStatus ekf_update(const EkfConfig& config, const ImuMeasurement& imu, const L
   }
   if (violated) {
     const Eigen::Matrix<double, 6, 6> Sigma_SS = s.P.block<6, 6>(contact_index(0), contact_index(0));
-    const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(Sigma_SS);
     const Eigen::Matrix<double, 6, 1> dx_S = w.dx.segment<6>(contact_index(0));
     bool solved = false;
-    if (llt.info() == Eigen::Success) {
-      qp_p.H = llt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+    qp_p.H.setIdentity();
+    if (spd_solve<6, 6>(Sigma_SS, qp_p.H)) {
       qp_p.g = -qp_p.H * dx_S;
       const qp::QpStatus status =
           qp::solve_qp(qp_p, config.qp, &s.qp_warm_start, w.qp_workspace, w.qp_solution);
       if (status == qp::QpStatus::kOptimal) {
         s.qp_warm_start = w.qp_solution.active_set;
         // Free coordinates at their conditional optimum given the constrained contact step.
-        const Eigen::Matrix<double, 6, 1> shift = llt.solve(w.qp_solution.x - dx_S);
+        const Eigen::Matrix<double, 6, 1> shift = qp_p.H * (w.qp_solution.x - dx_S);  // Σ_SS⁻¹ (·)
         const Eigen::Matrix<double, kErrorDim, 6> Sigma_xS = s.P.block<kErrorDim, 6>(0, contact_index(0));
         w.dx.noalias() += Sigma_xS.lazyProduct(shift);
         w.dx.segment<6>(contact_index(0)) = w.qp_solution.x;  // exactly on the bounds

@@ -140,8 +140,9 @@ struct EkfWorkspace {
   Covariance F, FP, P_prior, I_KH, tmp;
   Eigen::Matrix<double, kMeasurementDim, kErrorDim> H;
   Eigen::Matrix<double, kMeasurementDim, 1> y;
-  Eigen::Matrix<double, kMeasurementDim, kMeasurementDim> Rm, S, S_inv;
+  Eigen::Matrix<double, kMeasurementDim, kMeasurementDim> Rm, S;
   Eigen::Matrix<double, kErrorDim, kMeasurementDim> PHt, K;
+  Eigen::Matrix<double, kMeasurementDim, kErrorDim> Kt;
   ErrorVector dx;
   qp::QpProblem<6, 0> qp_problem;
   qp::QpWorkspace<6, 0> qp_workspace;

@@ -2,6 +2,7 @@
 // Rotation helpers for the estimator: the skew matrix, the exponential map Λ(α) = exp([α]×)
 // (seed paper, Sec. III-A, eq. for Λ) and its inverse, numerically safe at small and large angles.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace estimation {

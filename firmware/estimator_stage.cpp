@@ -1,0 +1,186 @@
+#include "firmware/estimator_stage.hpp"
+
+#include <cmath>
+
+#include "algorithms/cassie/cassie_parameters.hpp"
+#include "algorithms/cassie/leg_geometry.hpp"
+#include "algorithms/estimation/contact_ekf.hpp"
+#include "algorithms/estimation/leg_measurement.hpp"
+#include "algorithms/estimation/so3.hpp"
+
+namespace fw {
+
+namespace {
+
+const cassie::LegGeometry g_geometry[2] = {cassie::make_leg_geometry(cassie::LegSide::kLeft),
+                                           cassie::make_leg_geometry(cassie::LegSide::kRight)};
+const Eigen::Vector3d kImu_B_m = cassie::to_eigen(cassie::kImuSite_pelvis_m);
+const estimation::EkfConfig kEkfConfig{};
+const estimation::LegMeasurementConfig kLegConfig{};
+
+estimation::EkfState g_ekf;
+estimation::EkfWorkspace g_workspace;
+cassie::ContactClassifierState g_contact[2];
+uint32_t g_last_frame_time_us = 0;
+EstimatorStats g_stats;
+
+// The frame's drive/joint samples of one leg in the estimator's order.
+estimation::LegSensors leg_sensors(const hal::SensorFrame& f, int leg) {
+  estimation::LegSensors s{};
+  for (int m = 0; m < cassie::kNumMotorsPerLeg; ++m) {
+    const hal::DriveSample& d = f.drive[leg * cassie::kNumMotorsPerLeg + m];
+    s.motor_position_rad[m] = d.position_rad;
+    s.motor_velocity_rad_s[m] = d.velocity_rad_s;
+    s.motor_torque_Nm[m] = d.torque_Nm;
+  }
+  const hal::JointSample& shin = f.joint[leg == 0 ? hal::kLeftShin : hal::kRightShin];
+  const hal::JointSample& tarsus = f.joint[leg == 0 ? hal::kLeftTarsus : hal::kRightTarsus];
+  s.shin_rad = shin.position_rad;
+  s.shin_rate_rad_s = shin.velocity_rad_s;
+  s.tarsus_rad = tarsus.position_rad;
+  s.tarsus_rate_rad_s = tarsus.velocity_rad_s;
+  return s;
+}
+
+Eigen::Matrix3d rotation_from(const double (&q)[4]) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  Eigen::Matrix3d R;
+  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  return R;
+}
+
+void quaternion_from(const Eigen::Matrix3d& R, double (&q)[4]) {
+  // Shepperd's method: pick the largest diagonal combination for accuracy.
+  const double t = R.trace();
+  if (t > 0.0) {
+    const double s = 2.0 * std::sqrt(1.0 + t);
+    q[0] = 0.25 * s;
+    q[1] = (R(2, 1) - R(1, 2)) / s;
+    q[2] = (R(0, 2) - R(2, 0)) / s;
+    q[3] = (R(1, 0) - R(0, 1)) / s;
+  } else if (R(0, 0) > R(1, 1) && R(0, 0) > R(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + R(0, 0) - R(1, 1) - R(2, 2));
+    q[0] = (R(2, 1) - R(1, 2)) / s;
+    q[1] = 0.25 * s;
+    q[2] = (R(0, 1) + R(1, 0)) / s;
+    q[3] = (R(0, 2) + R(2, 0)) / s;
+  } else if (R(1, 1) > R(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + R(1, 1) - R(0, 0) - R(2, 2));
+    q[0] = (R(0, 2) - R(2, 0)) / s;
+    q[1] = (R(0, 1) + R(1, 0)) / s;
+    q[2] = 0.25 * s;
+    q[3] = (R(1, 2) + R(2, 1)) / s;
+  } else {
+    const double s = 2.0 * std::sqrt(1.0 + R(2, 2) - R(0, 0) - R(1, 1));
+    q[0] = (R(1, 0) - R(0, 1)) / s;
+    q[1] = (R(0, 2) + R(2, 0)) / s;
+    q[2] = (R(1, 2) + R(2, 1)) / s;
+    q[3] = 0.25 * s;
+  }
+}
+
+void publish(const estimation::LegMeasurementResult (&legs)[2], const Eigen::Vector3d& w_I,
+             uint32_t sequence, Estimate& out) {
+  const Eigen::Matrix3d& R = g_ekf.R_WI;  // IMU axes = pelvis axes: R_WB = R_WI
+  const Eigen::Vector3d w_B = w_I;
+  const Eigen::Vector3d p_WB = g_ekf.p_WI_W - R * kImu_B_m;
+  const Eigen::Vector3d v_WB = g_ekf.v_WI_W - R * w_B.cross(kImu_B_m);
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector3d v_H(c * v_WB.x() + s * v_WB.y(), -s * v_WB.x() + c * v_WB.y(), v_WB.z());
+  quaternion_from(R, out.q_WB_wxyz);
+  for (int i = 0; i < 3; ++i) {
+    out.p_WB_m[i] = p_WB(i);
+    out.v_WB_W_m_s[i] = v_WB(i);
+    out.v_WB_H_m_s[i] = v_H(i);
+    out.w_WB_B_rad_s[i] = w_B(i);
+  }
+  for (int leg = 0; leg < 2; ++leg) {
+    out.contact[leg] = legs[leg].ekf.in_contact;
+    out.axial_force_N[leg] = legs[leg].axial_force_N;
+    for (int i = 0; i < 3; ++i) out.grf_B_N[leg][i] = legs[leg].grf_P_N(i);
+  }
+  out.source_sequence = sequence;
+  out.valid = true;
+}
+
+}  // namespace
+
+void imu_accumulate(ImuAccumulator& acc, const hal::ImuSample& imu) {
+  for (int i = 0; i < 3; ++i) {
+    acc.gyro_sum_rad_s[i] += imu.w_WI_I_rad_s[i];
+    acc.accel_sum_m_s2[i] += imu.a_I_m_s2[i];
+  }
+  ++acc.count;
+}
+
+void estimator_reset() {
+  g_ekf = estimation::EkfState{};
+  for (cassie::ContactClassifierState& c : g_contact) cassie::contact_classifier_reset(&c);
+  g_last_frame_time_us = 0;
+}
+
+const EstimatorStats& estimator_stats() { return g_stats; }
+
+EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc, Estimate& out) {
+  if (acc.count == 0) return EstimatorResult::kWaiting;  // no new IMU sample since the last run
+  estimation::ImuMeasurement imu;
+  for (int i = 0; i < 3; ++i) {
+    imu.gyro_rad_s(i) = acc.gyro_sum_rad_s[i] / acc.count;
+    imu.accel_m_s2(i) = acc.accel_sum_m_s2[i] / acc.count;
+  }
+  acc = ImuAccumulator{};
+  ++g_stats.runs;
+
+  const Eigen::Matrix3d R_WI = rotation_from(frame.imu.q_WI_wxyz);
+  const Eigen::Vector3d gravity_I = R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, -kEkfConfig.gravity_m_s2);
+  estimation::LegMeasurementResult legs[2];
+  estimation::LegMeasurement measurements[2];
+  for (int leg = 0; leg < 2; ++leg) {
+    legs[leg] = estimation::measure_leg(g_geometry[leg], kLegConfig, kImu_B_m, leg_sensors(frame, leg), gravity_I,
+                                        &g_contact[leg]);
+    if (legs[leg].status == estimation::LegMeasurementStatus::kHeelSpringFailed) ++g_stats.heel_spring_failures;
+    if (legs[leg].status == estimation::LegMeasurementStatus::kGrfFailed) ++g_stats.grf_failures;
+    measurements[leg] = legs[leg].ekf;
+    // Without a kinematic solution there is nothing to measure this tick: treat as lifted.
+    if (legs[leg].status == estimation::LegMeasurementStatus::kHeelSpringFailed) measurements[leg].in_contact = false;
+  }
+
+  if (!g_ekf.initialized) {
+    // Start with the IMU's attitude and the lower ankle on the ground (z = 0), at x = y = 0.
+    double lowest = 0.0;
+    for (int leg = 0; leg < 2; ++leg) lowest = std::fmin(lowest, (R_WI * measurements[leg].p_IC_I).z());
+    estimation::ekf_initialize(kEkfConfig, R_WI, Eigen::Vector3d(0.0, 0.0, -lowest), measurements, g_ekf);
+    ++g_stats.initializations;
+    g_last_frame_time_us = frame.receive_time_us;
+    publish(legs, imu.gyro_rad_s, frame.sequence, out);
+    return EstimatorResult::kOk;
+  }
+
+  const double dt = 1e-6 * static_cast<double>(frame.receive_time_us - g_last_frame_time_us);
+  g_last_frame_time_us = frame.receive_time_us;
+  const uint32_t gated_before = g_ekf.counters.gated_legs;
+  const uint32_t constrained_before = g_ekf.counters.constrained_updates;
+  estimation::EkfStatus status = estimation::ekf_propagate(kEkfConfig, imu, dt, g_ekf, g_workspace);
+  if (status == estimation::EkfStatus::kOk) {
+    status = estimation::ekf_update(kEkfConfig, imu, measurements, g_ekf, g_workspace);
+  }
+  g_stats.gated_legs += g_ekf.counters.gated_legs - gated_before;
+  g_stats.constrained_updates += g_ekf.counters.constrained_updates - constrained_before;
+  if (status == estimation::EkfStatus::kDiverged) {
+    ++g_stats.divergences;
+    estimator_reset();  // re-initialised from the next frame
+    out.valid = false;
+    return EstimatorResult::kDiverged;
+  }
+  if (status == estimation::EkfStatus::kRejectedInput) {
+    ++g_stats.rejected_inputs;
+    return EstimatorResult::kRejected;
+  }
+  publish(legs, imu.gyro_rad_s - g_ekf.gyro_bias_I, frame.sequence, out);
+  return EstimatorResult::kOk;
+}
+
+}  // namespace fw

@@ -1,0 +1,53 @@
+#pragma once
+// The estimator task's work (500 Hz): builds both legs' measurements from the newest valid sensor
+// frame, runs the contact-aided EKF (algorithms/estimation/contact_ekf.hpp) on the IMU samples
+// averaged since the previous run, and publishes the floating-base estimate for the controller.
+// The filter's state, workspace and the contact classifiers are static here (no heap).
+#include <cstdint>
+
+#include "hal/sensor_frame.hpp"
+
+namespace fw {
+
+// The estimate the controller uses. W world, B pelvis, H heading frame (W rotated by the pelvis
+// yaw about z: forward/left velocities independent of where the robot faces).
+struct Estimate {
+  double p_WB_m[3] = {0.0, 0.0, 0.0};
+  double q_WB_wxyz[4] = {1.0, 0.0, 0.0, 0.0};
+  double v_WB_W_m_s[3] = {0.0, 0.0, 0.0};
+  double v_WB_H_m_s[3] = {0.0, 0.0, 0.0};
+  double w_WB_B_rad_s[3] = {0.0, 0.0, 0.0};
+  bool contact[2] = {false, false};    // left, right (75 N / 5 ms classifier)
+  double grf_B_N[2][3] = {};           // ground on robot at each ankle, pelvis frame
+  double axial_force_N[2] = {0.0, 0.0};
+  uint32_t source_sequence = 0;        // sensor frame the estimate was made from
+  bool valid = false;
+};
+
+// The IMU samples accumulated by the input stage since the estimator's previous run.
+struct ImuAccumulator {
+  double gyro_sum_rad_s[3] = {0.0, 0.0, 0.0};
+  double accel_sum_m_s2[3] = {0.0, 0.0, 0.0};
+  uint32_t count = 0;
+};
+void imu_accumulate(ImuAccumulator& acc, const hal::ImuSample& imu);
+
+struct EstimatorStats {
+  uint32_t runs = 0;
+  uint32_t initializations = 0;
+  uint32_t rejected_inputs = 0;
+  uint32_t gated_legs = 0;
+  uint32_t constrained_updates = 0;
+  uint32_t divergences = 0;
+  uint32_t heel_spring_failures = 0;
+  uint32_t grf_failures = 0;
+};
+
+enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged };
+
+void estimator_reset();
+// One run. kDiverged: the filter was reset and the caller must raise Fault::kEstimatorDivergence.
+EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& imu, Estimate& out);
+const EstimatorStats& estimator_stats();
+
+}  // namespace fw

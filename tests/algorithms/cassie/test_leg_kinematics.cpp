@@ -228,3 +228,29 @@ TEST(LegKinematics, WorldJacobianMatchesMujocoJacSite) {
   mj_deleteData(d);
   CHECK_TRUE(worst < 1e-9);
 }
+
+TEST(LegKinematics, RightLegIsTheMirrorImageOfTheLeftLeg) {
+  // With mirrored joint angles (hip roll/yaw negated), every right-leg body origin is the left one
+  // reflected in the pelvis x-z plane, and R_right = M_y R_left M_body.
+  cassie_test::Rng rng(7);
+  double worst = 0.0;
+  const Eigen::Matrix3d My = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  for (int n = 0; n < 200; ++n) {
+    double left[kNumLegJoints];
+    cassie_test::random_leg(rng, LegSide::kLeft, left);
+    LegVector ql = Eigen::Map<const LegVector>(left), qr;
+    for (int j = 0; j < kNumLegJoints; ++j) qr[j] = mirror_joint_angle(LegSide::kRight, static_cast<LegJoint>(j), ql[j]);
+    LegPoses pl, pr;
+    leg_forward_kinematics(geo[0], ql, &pl);
+    leg_forward_kinematics(geo[1], qr, &pr);
+    for (int j = 0; j < kNumLegJoints; ++j) {
+      const MirrorAxis k = kLeftLeg[kJointBody[j]].mirror;
+      Eigen::Vector3d flip(1, 1, 1);
+      flip[static_cast<int>(k)] = -1;
+      const Eigen::Matrix3d Mb = flip.asDiagonal();
+      worst = std::fmax(worst, (pr.p_PB_m[j] - My * pl.p_PB_m[j]).cwiseAbs().maxCoeff());
+      worst = std::fmax(worst, (pr.R_PB[j] - My * pl.R_PB[j] * Mb).cwiseAbs().maxCoeff());
+    }
+  }
+  CHECK_TRUE(worst < 1e-14);
+}

@@ -1,0 +1,51 @@
+// gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
+//   build/host/gait-opt --model simple|full [--lbfgs] [--quiet] [--table gaits/gait_stepping_simple.cpp]
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "gaits/optimizer/gait_solve.hpp"
+#include "gaits/optimizer/table_writer.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaits::opt;
+  std::string model = "simple", table;
+  SolverOptions options;
+  GaitSettings settings;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--model" && i + 1 < argc) model = argv[++i];
+    else if (a == "--table" && i + 1 < argc) table = argv[++i];
+    else if (a == "--lbfgs") options.exact_hessian = false;
+    else if (a == "--quiet") options.print_level = 0;
+    else if (a == "--check") {
+      options.derivative_test = true;
+      options.max_iter = 0;
+    }
+    else if (a == "--max-iter" && i + 1 < argc) options.max_iter = std::atoi(argv[++i]);
+    else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
+    else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s --model simple|full [--lbfgs] [--quiet] [--table FILE]\n", argv[0]);
+      return 2;
+    }
+  }
+  const CassieModelKind kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
+  const GaitSolution s = solve_gait(kind, settings, options);
+  std::printf("%s model: %s, %d iterations, cost %.6g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
+              "total %.3f s, T_ds %.4f s\n",
+              model.c_str(), s.status.c_str(), s.iterations, s.cost, s.max_violation, s.ipopt_seconds,
+              s.eval_seconds, s.total_seconds, s.ds_duration_s);
+  if (!table.empty()) {
+    if (!s.optimal) {
+      std::fprintf(stderr, "not optimal; table not written\n");
+      return 1;
+    }
+    if (!write_gait_table(s, table)) {
+      std::fprintf(stderr, "cannot write %s\n", table.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", table.c_str());
+  }
+  return s.optimal ? 0 : 1;
+}

@@ -1,0 +1,221 @@
+#pragma once
+// The robot side of the gait NLP (host-only): Cassie's full or simple model from the firmware's own
+// dynamics (algorithms/dynamics/), the NLP's coordinates, the outputs y^a of paper Sec. II-C and
+// the left/right relabelling at impact. Everything is templated on the scalar for AutoDiff.
+//
+// NLP coordinates (one node): x ∈ R^nv, x = [p_WB (3); roll φ, pitch θ, yaw ψ (ZYX: R_WB =
+// Rz(ψ) Ry(θ) Rx(φ)); leg joints (model order)], and their first and second time derivatives ẋ, ẍ.
+// Euler angles instead of the model's quaternion keep the collocation defects in R^nv; the stepping
+// gait stays far from the ZYX singularity (|θ| ≤ 0.15 rad by a bound). The model's (q, v, v̇):
+//   q = [p; quat(φ, θ, ψ); legs],  v = [ṗ; ω_B; leg rates],  v̇ = [p̈; ω̇_B; leg accelerations],
+//   ω_B = E(φ, θ) (φ̇, θ̇, ψ̇),   ω̇_B = E (φ̈, θ̈, ψ̈) + Ė (φ̇, θ̇, ψ̇).
+// The equations of motion (paper eq. eom) are then written in the model's velocity coordinates.
+#include <Eigen/Core>
+#include <cmath>
+
+#include "algorithms/cassie/cassie_parameters.hpp"
+#include "algorithms/dynamics/cassie_constraints.hpp"
+#include "algorithms/dynamics/cassie_dynamics.hpp"
+#include "algorithms/dynamics/cassie_models.hpp"
+#include "algorithms/dynamics/inverse_dynamics.hpp"
+#include "algorithms/dynamics/tree_kinematics.hpp"
+
+namespace gaits::opt {
+
+using dynamics::CassieDomain;
+using dynamics::CassieModelKind;
+using dynamics::CassieModelTraits;
+
+// p̄_com = p_b + R [0, 0, −0.125]ᵀ (paper Sec. II-C).
+constexpr double kAverageComOffsetZ_m = -0.125;
+
+template <CassieModelKind kKind>
+struct GaitModel {
+  static constexpr int kNq = CassieModelTraits<kKind>::kNq;
+  static constexpr int kNv = CassieModelTraits<kKind>::kNv;
+  static constexpr int kJointsPerLeg = CassieModelTraits<kKind>::kJointsPerLeg;
+  static constexpr int kBodies = CassieModelTraits<kKind>::kBodies;
+  dynamics::CassieModel<kKind> model;
+  dynamics::CassieModel<kKind> model_no_gravity;  // for D(q) Δv = ID(q, 0, Δv) at impact
+  dynamics::CassieConstraintGeometry geometry;
+  cassie::SpringConfig springs = cassie::kSpringsMujoco;
+  bool ok = false;
+
+  GaitModel() {
+    dynamics::ModelStatus s;
+    if constexpr (kKind == CassieModelKind::kFull) {
+      s = dynamics::make_cassie_full_model(model);
+    } else {
+      s = dynamics::make_cassie_simple_model(model);
+    }
+    model_no_gravity = model;
+    model_no_gravity.gravity_mps2 = 0.0;
+    geometry = dynamics::make_cassie_constraint_geometry();
+    ok = s == dynamics::ModelStatus::kOk;
+  }
+  static constexpr int foot_body(int side) {
+    return dynamics::cassie_body<kKind>(static_cast<cassie::LegSide>(side), CassieModelTraits<kKind>::kFoot);
+  }
+  static constexpr int leg_index(int side, int joint) { return 6 + side * kJointsPerLeg + joint; }
+};
+
+// Quaternion (w x y z) of R = Rz(ψ) Ry(θ) Rx(φ).
+template <typename S>
+void euler_to_quaternion(const S& roll, const S& pitch, const S& yaw, S* quat) {
+  using std::cos;
+  using std::sin;
+  const S cr = cos(roll * 0.5), sr = sin(roll * 0.5);
+  const S cp = cos(pitch * 0.5), sp = sin(pitch * 0.5);
+  const S cy = cos(yaw * 0.5), sy = sin(yaw * 0.5);
+  quat[0] = cr * cp * cy + sr * sp * sy;
+  quat[1] = sr * cp * cy - cr * sp * sy;
+  quat[2] = cr * sp * cy + sr * cp * sy;
+  quat[3] = cr * cp * sy - sr * sp * cy;
+}
+
+// (q, v, v̇) of the model from the NLP's (x, ẋ, ẍ); any of v, vdot may be null.
+template <typename S, int Nq, int Nv>
+void nlp_to_model(const S* x, const S* xd, const S* xdd, Eigen::Matrix<S, Nq, 1>& q, Eigen::Matrix<S, Nv, 1>* v,
+                  Eigen::Matrix<S, Nv, 1>* vdot) {
+  using std::cos;
+  using std::sin;
+  for (int i = 0; i < 3; ++i) q(i) = x[i];
+  S quat[4];
+  euler_to_quaternion(x[3], x[4], x[5], quat);
+  for (int i = 0; i < 4; ++i) q(3 + i) = quat[i];
+  for (int i = 6; i < Nv; ++i) q(i + 1) = x[i];
+  if (v == nullptr) return;
+  const S cr = cos(x[3]), sr = sin(x[3]), cp = cos(x[4]), sp = sin(x[4]);
+  const S dr = xd[3], dp = xd[4], dy = xd[5];
+  for (int i = 0; i < 3; ++i) (*v)(i) = xd[i];
+  (*v)(3) = dr - sp * dy;
+  (*v)(4) = cr * dp + sr * cp * dy;
+  (*v)(5) = -sr * dp + cr * cp * dy;
+  for (int i = 6; i < Nv; ++i) (*v)(i) = xd[i];
+  if (vdot == nullptr) return;
+  const S ar = xdd[3], ap = xdd[4], ay = xdd[5];
+  for (int i = 0; i < 3; ++i) (*vdot)(i) = xdd[i];
+  (*vdot)(3) = ar - sp * ay - cp * dp * dy;
+  (*vdot)(4) = cr * ap - sr * dr * dp + sr * cp * ay + cr * cp * dr * dy - sr * sp * dp * dy;
+  (*vdot)(5) = -sr * ap - cr * dr * dp + cr * cp * ay - sr * cp * dr * dy - cr * sp * dp * dy;
+  for (int i = 6; i < Nv; ++i) (*vdot)(i) = xdd[i];
+}
+
+// Sign and source of the left/right relabelling x' = P x (an involution): legs swapped; base y,
+// roll, yaw and each leg's hip roll and hip yaw negated (gait-design-facts "Relabel at impact").
+template <CassieModelKind kKind>
+struct Relabel {
+  static constexpr int kNv = CassieModelTraits<kKind>::kNv;
+  static constexpr int kJ = CassieModelTraits<kKind>::kJointsPerLeg;
+  int source[kNv];
+  double sign[kNv];
+  Relabel() {
+    for (int i = 0; i < 6; ++i) {
+      source[i] = i;
+      sign[i] = (i == 1 || i == 3 || i == 5) ? -1.0 : 1.0;
+    }
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < kJ; ++j) {
+        source[6 + s * kJ + j] = 6 + (1 - s) * kJ + j;
+        sign[6 + s * kJ + j] = (j == 0 || j == 1) ? -1.0 : 1.0;  // hip roll, hip yaw
+      }
+    }
+  }
+  template <typename S>
+  void apply(const S* in, S* out) const {
+    for (int i = 0; i < kNv; ++i) out[i] = sign[i] * in[source[i]];
+  }
+};
+
+// Number of outputs per domain. SS (paper y^a): p̄_com − p_st (3), θ_hy^st, p̄_com − p_sw (3),
+// θ_hy^sw, swing foot pitch. DS: p̄_com − p_st (3), θ_hy^st, pelvis roll, pelvis pitch (both feet
+// hold their yaw, so the two hip yaws would be nearly dependent; roll and pitch complete the
+// pelvis pose, the 6 DOF of the simple model in DS).
+constexpr int kSsOutputs = 9;
+constexpr int kDsOutputs = 6;
+
+// y^a, ẏ^a, ÿ^a at (x, ẋ, ẍ), with spring deflections (and their rates) zeroed (paper Sec. II-C).
+// Stance leg = left (the NLP's SS domain is left stance). Positions in world axes [m]; foot pitch
+// is the sine of the sole line's inclination d_z, the quantity held at zero by the contact rows.
+template <typename S, CassieModelKind kKind, bool kSingleSupport>
+void gait_outputs(const GaitModel<kKind>& gm, const S* x, const S* xd, const S* xdd, S* y, S* yd, S* ydd) {
+  using GM = GaitModel<kKind>;
+  constexpr int nq = GM::kNq, nv = GM::kNv, B = GM::kBodies;
+  Eigen::Matrix<S, nq, 1> q;
+  Eigen::Matrix<S, nv, 1> v, a;
+  nlp_to_model<S, nq, nv>(x, xd, xdd, q, &v, &a);
+  if constexpr (kKind == CassieModelKind::kFull) {
+    constexpr int kS0 = GM::leg_index(0, cassie::kShin), kH0 = GM::leg_index(0, cassie::kHeelSpring);
+    constexpr int kS1 = GM::leg_index(1, cassie::kShin), kH1 = GM::leg_index(1, cassie::kHeelSpring);
+    static_assert(kH1 + 1 < nq, "spring index");
+    q.template segment<1>(kS0 + 1).setZero();
+    q.template segment<1>(kH0 + 1).setZero();
+    q.template segment<1>(kS1 + 1).setZero();
+    q.template segment<1>(kH1 + 1).setZero();
+    v.template segment<1>(kS0).setZero();
+    v.template segment<1>(kH0).setZero();
+    v.template segment<1>(kS1).setZero();
+    v.template segment<1>(kH1).setZero();
+    a.template segment<1>(kS0).setZero();
+    a.template segment<1>(kH0).setZero();
+    a.template segment<1>(kS1).setZero();
+    a.template segment<1>(kH1).setZero();
+  }
+  dynamics::TreeKinematics<S, B> kin;
+  dynamics::compute_kinematics(gm.model, q, v, kin);
+  Eigen::Matrix<S, 3, nv> Jl, Ja;
+  auto point = [&](int body, const dynamics::Vector3<S>& r, S* p, S* pd, S* pdd) {
+    const dynamics::Vector3<S> pos = dynamics::point_position_W(kin, body, r);
+    const dynamics::Vector3<S> vel = dynamics::point_velocity_W(kin, body, r);
+    dynamics::point_jacobian(gm.model, kin, body, r, Jl, Ja);
+    const dynamics::Vector3<S> acc = Jl.lazyProduct(a) + dynamics::point_bias_acceleration_W(kin, body, r);
+    for (int i = 0; i < 3; ++i) {
+      p[i] = pos(i);
+      pd[i] = vel(i);
+      pdd[i] = acc(i);
+    }
+  };
+  S c[3], cd[3], cdd[3], f[3], fd[3], fdd[3];
+  const dynamics::Vector3<S> zero = dynamics::Vector3<S>::Zero();
+  point(0, dynamics::Vector3<S>(S(0.0), S(0.0), S(kAverageComOffsetZ_m)), c, cd, cdd);
+  point(GM::foot_body(0), zero, f, fd, fdd);
+  for (int i = 0; i < 3; ++i) {
+    y[i] = c[i] - f[i];
+    yd[i] = cd[i] - fd[i];
+    ydd[i] = cdd[i] - fdd[i];
+  }
+  const int hy_st = GM::leg_index(0, cassie::kHipYaw);
+  y[3] = x[hy_st];
+  yd[3] = xd[hy_st];
+  ydd[3] = xdd[hy_st];
+  if constexpr (!kSingleSupport) {
+    for (int k = 0; k < 2; ++k) {
+      y[4 + k] = x[3 + k];
+      yd[4 + k] = xd[3 + k];
+      ydd[4 + k] = xdd[3 + k];
+    }
+  } else {
+    point(GM::foot_body(1), zero, f, fd, fdd);
+    for (int i = 0; i < 3; ++i) {
+      y[4 + i] = c[i] - f[i];
+      yd[4 + i] = cd[i] - fd[i];
+      ydd[4 + i] = cdd[i] - fdd[i];
+    }
+    const int hy_sw = GM::leg_index(1, cassie::kHipYaw);
+    y[7] = x[hy_sw];
+    yd[7] = xd[hy_sw];
+    ydd[7] = xdd[hy_sw];
+    const int fb = GM::foot_body(1);
+    const dynamics::Vector3<S> d = kin.R_WB[fb] * gm.geometry.sole_axis_foot[1].template cast<S>();
+    const dynamics::Vector3<S> w = dynamics::angular_velocity_W(kin, fb);
+    dynamics::point_jacobian(gm.model, kin, fb, zero, Jl, Ja);
+    const dynamics::Vector3<S> wd = Ja.lazyProduct(a) + dynamics::angular_bias_acceleration_W(kin, fb);
+    const dynamics::Vector3<S> dd = w.cross(d);
+    const dynamics::Vector3<S> ddd = wd.cross(d) + w.cross(dd);
+    y[8] = d(2);
+    yd[8] = dd(2);
+    ydd[8] = ddd(2);
+  }
+}
+
+}  // namespace gaits::opt

@@ -1,0 +1,126 @@
+#pragma once
+// The HZD gait NLP of paper eq. (opteqs) for Cassie's full or simple model (host-only).
+//
+// Hybrid periodic gait: double support (DS, both feet) → lift (identity) → single support (SS,
+// left stance, right swing) → impact of the right foot → relabel (legs swapped, mirrored) → DS.
+// Direct collocation, trapezoidal: per domain N intervals, N + 1 nodes, each node carrying
+// (x, ẋ, ẍ, u, λ) (gait_model.hpp for x); defects x_{k+1} − x_k = h/2 (ẋ_k + ẋ_{k+1}) and the same
+// for ẋ, ẍ, h = T/N. Why trapezoidal: with ẍ a node variable the defects are bilinear (only T·ẋ),
+// the Hessian of the collocation rows is trivial, and the accuracy is checked independently by
+// integrating the model (gaits/optimizer/gait_checker.hpp); Hermite–Simpson would add a midpoint
+// per interval (2N + 1 nodes) for the same number of intervals.
+//
+// Constraints (rows, per node unless said):
+//  C1  equations of motion of the domain (eq. eom), ḧ_v = 0 (holonomic: stance sole 5 rows per
+//      foot, achilles loop Γ_f in the full model, Γ_s in the simple model); h_v = 0, ḣ_v = 0 at the
+//      first DS node (landing sole z, pitch, yaw; its loop; J v = 0 — see gait_functors.hpp for why
+//      the other foot is not repeated) — lift is the identity, so
+//      SS starts from the last DS state; the impact map at the end of SS; periodicity through the
+//      relabelling.
+//  C2  output dynamics ÿ + k_d ẏ + k_p y = 0 at every node, y = ẏ = 0 at the first node of each
+//      domain (gait-design-facts: FROST/cassie_opt form; the paper states y = ẏ = 0 at the nodes,
+//      which with a 6th-order Bézier and collocation over-determines α), y = y^a(q) − B_α(t/T).
+//  C3  friction pyramid |f_x|, |f_y| ≤ μ f_z, ZMP |M_pitch| ≤ ½ sole length · f_z, torsion
+//      |M_yaw| ≤ kTorsionArm · f_z, f_z ≥ 0, lifting foot's f_z = 0 at the last DS node; swing
+//      sole clearance; joint, velocity and torque limits of the parameter table (variable bounds).
+//  Timing: T_ss = 0.4 s fixed, T_ds ∈ [0.03, 0.08] s free. Small torso motion: roll, pitch, yaw
+//  bounds. Swing leg: sole yaw bound, hip yaw bound. Stepping in place: x and the relabelled y
+//  periodic ⇒ zero average forward velocity over a step and zero lateral over two.
+//  Objective: Σ_nodes ṗ_bᵀ ṗ_b (eq. opteqs) + w_u Σ_nodes uᵀu, w_u = 1e-4 (seed authors' weight;
+//  makes the over-actuated DS torques unique).
+#include <string>
+#include <vector>
+
+#include "gaits/optimizer/gait_model.hpp"
+#include "gaits/optimizer/nlp_blocks.hpp"
+
+namespace gaits::opt {
+
+// Named bounds and their sources.
+struct GaitSettings {
+  int ds_intervals = 4;
+  int ss_intervals = 10;
+  double ss_duration_s = 0.40;      // gait-design-facts: SS 0.40 s fixed (cassie_opt, C-FROST, dairlib)
+  double ds_duration_lo_s = 0.03;   // gait-design-facts: DS free in [0.03, 0.08] s
+  double ds_duration_hi_s = 0.08;
+  double friction_mu = 0.6;         // gait-design-facts: μ 0.6 pyramid (cassie_opt, C-FROST)
+  double torsion_arm_m = 0.04;      // |M_z| ≤ 0.04 m · f_z (conservative; a quarter sole length)
+  double min_clearance_mid_m = 0.10;    // swing sole height at mid-step (facts: ≥ 0.12 at N/2 for walking)
+  double min_clearance_quarter_m = 0.04;  // facts: ≥ 0.04 at N/4 and 3N/4
+  double max_swing_height_m = 0.18;  // facts: swing foot height [0, 0.18] m
+  double step_width_lo_m = 0.18;     // facts: step width [0.18, 0.28] m at the first node
+  double step_width_hi_m = 0.30;     // facts give 0.28; 0.30 admits the table's hip spacing 0.27 + margin
+  double pelvis_z_lo_m = 0.75;       // facts give [0.80, 0.88] for walking; relaxed for cold starts
+  double pelvis_z_hi_m = 1.05;
+  double roll_max_rad = 0.05;        // facts: roll ±0.05 rad
+  double pitch_lo_rad = -0.05;       // facts: pitch [0, 0.1]; −0.05 margin
+  double pitch_hi_rad = 0.10;
+  double yaw_max_rad = 0.05;
+  double hip_yaw_max_rad = 0.10;     // facts: hip yaw joints 0; small band
+  double swing_yaw_max_rad = 0.05;   // facts: swing foot yaw 0
+  double kp = 400.0, kd = 60.0;      // gait-design-facts: cassie_opt output dynamics k_p 400, k_d 60
+  double torque_weight = 1e-4;       // gait-design-facts: 1e-4 weighted torque²
+  double max_base_speed_mps = 2.0;
+  double max_base_rate_radps = 5.0;
+  double max_passive_rate_radps = 30.0;
+  double max_acceleration = 500.0;   // bound on every ẍ entry (keeps early iterates sane)
+  std::string hash() const;          // FNV-1a of every setting, for the table metadata
+};
+
+// Indices of one node's variables in the NLP vector.
+struct NodeVars {
+  int x, xd, xdd, u, lambda;
+  int num_lambda;
+};
+
+// The solved gait in plain arrays (what the table writer and the checker need).
+struct GaitSolution {
+  std::string model;  // "full" or "simple"
+  int nv = 0;
+  int ds_nodes = 0, ss_nodes = 0;
+  double ds_duration_s = 0, ss_duration_s = 0;
+  std::vector<double> alpha_ds, alpha_ss;  // kDsOutputs × 7, kSsOutputs × 7 (row-major)
+  // Per node (DS nodes first, then SS nodes): x, ẋ (nv each), u (10), GRF per foot [fx fy fz] (6,
+  // zero for the swing foot), centre of mass p_com (3), spring deflections (4: shin L, heel L, shin R, heel R).
+  std::vector<double> x, xd, u, grf, com, springs;
+  std::vector<double> impact_impulse;  // 12 (DS rows)
+  std::vector<double> z;               // the raw NLP vector (warm starts)
+  double cost = 0;
+  std::string status;
+  int iterations = 0;
+  double ipopt_seconds = 0, eval_seconds = 0, total_seconds = 0;
+  double max_violation = 0;
+  std::string settings_hash;
+  bool optimal = false;
+};
+
+template <CassieModelKind kKind>
+class GaitProblem {
+ public:
+  using GM = GaitModel<kKind>;
+  static constexpr int kNv = GM::kNv;
+
+  explicit GaitProblem(const GaitSettings& settings);
+  const GaitSettings& settings() const { return settings_; }
+  BlockNlp& nlp() { return nlp_; }
+  const GM& model() const { return gm_; }
+  std::vector<NodeVars> ds_nodes, ss_nodes;
+  int alpha_ds = 0, alpha_ss = 0, t_ds = 0, t_ss = 0, impulse = 0;
+
+  // Fills the double-valued parts of a GaitSolution from an NLP vector.
+  void extract(const std::vector<double>& z, GaitSolution& out) const;
+  // Sets the initial guess from a previous solution of the same model (warm start).
+  void warm_start(const GaitSolution& s);
+
+ private:
+  void build();
+  void standing_guess(std::vector<double>& x_stand) const;
+  GaitSettings settings_;
+  GM gm_;
+  BlockNlp nlp_;
+};
+
+extern template class GaitProblem<CassieModelKind::kFull>;
+extern template class GaitProblem<CassieModelKind::kSimple>;
+
+}  // namespace gaits::opt

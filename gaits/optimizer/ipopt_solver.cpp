@@ -1,0 +1,163 @@
+#include "gaits/optimizer/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace gaits::opt {
+
+namespace {
+
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(BlockNlp& nlp, SolveResult& result) : nlp_(nlp), result_(result) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = nlp_.num_vars;
+    m = nlp_.num_rows;
+    nnz_jac = static_cast<Ipopt::Index>(nlp_.jac_row.size());
+    nnz_h = static_cast<Ipopt::Index>(nlp_.hess_row.size());
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    std::copy(nlp_.x_lo.begin(), nlp_.x_lo.begin() + n, x_l);
+    std::copy(nlp_.x_hi.begin(), nlp_.x_hi.begin() + n, x_u);
+    std::copy(nlp_.g_lo.begin(), nlp_.g_lo.begin() + m, g_l);
+    std::copy(nlp_.g_hi.begin(), nlp_.g_hi.begin() + m, g_u);
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool, Ipopt::Number*) override {
+    if (init_x) {
+      for (Ipopt::Index i = 0; i < n; ++i) {
+        x[i] = std::min(std::max(nlp_.x0[static_cast<size_t>(i)], nlp_.x_lo[static_cast<size_t>(i)]),
+                        nlp_.x_hi[static_cast<size_t>(i)]);
+      }
+    }
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    f = nlp_.objective(x);
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
+    nlp_.objective_gradient(x, g);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
+    nlp_.constraints(x, g);
+    for (int i = 0; i < nlp_.num_rows; ++i) {
+      if (!std::isfinite(g[i])) return false;
+    }
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* iRow,
+                  Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (size_t k = 0; k < nlp_.jac_row.size(); ++k) {
+        iRow[k] = nlp_.jac_row[k];
+        jCol[k] = nlp_.jac_col[k];
+      }
+    } else {
+      nlp_.jacobian_values(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+              Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (size_t k = 0; k < nlp_.hess_row.size(); ++k) {
+        iRow[k] = nlp_.hess_row[k];
+        jCol[k] = nlp_.hess_col[k];
+      }
+    } else {
+      nlp_.hessian_values(x, sigma, lambda, values);
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    result_.z.assign(x, x + n);
+    result_.objective = obj_value;
+    result_.optimal = status == Ipopt::SUCCESS;
+    switch (status) {
+      case Ipopt::SUCCESS: result_.status = "Solve_Succeeded"; break;
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT: result_.status = "Solved_To_Acceptable_Level"; break;
+      case Ipopt::MAXITER_EXCEEDED: result_.status = "Maximum_Iterations_Exceeded"; break;
+      case Ipopt::LOCAL_INFEASIBILITY: result_.status = "Infeasible_Problem_Detected"; break;
+      case Ipopt::RESTORATION_FAILURE: result_.status = "Restoration_Failed"; break;
+      default: result_.status = "Failed(" + std::to_string(static_cast<int>(status)) + ")"; break;
+    }
+  }
+
+ private:
+  BlockNlp& nlp_;
+  SolveResult& result_;
+};
+
+}  // namespace
+
+double max_violation(const BlockNlp& nlp, const std::vector<double>& z) {
+  std::vector<double> g(static_cast<size_t>(nlp.num_rows));
+  nlp.constraints(z.data(), g.data());
+  double worst = 0.0;
+  for (int i = 0; i < nlp.num_rows; ++i) {
+    worst = std::max({worst, nlp.g_lo[static_cast<size_t>(i)] - g[static_cast<size_t>(i)],
+                      g[static_cast<size_t>(i)] - nlp.g_hi[static_cast<size_t>(i)]});
+  }
+  for (int i = 0; i < nlp.num_vars; ++i) {
+    worst = std::max({worst, nlp.x_lo[static_cast<size_t>(i)] - z[static_cast<size_t>(i)],
+                      z[static_cast<size_t>(i)] - nlp.x_hi[static_cast<size_t>(i)]});
+  }
+  return worst;
+}
+
+SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
+  SolveResult result;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& opt = *app->Options();
+  opt.SetNumericValue("tol", o.tol);
+  opt.SetNumericValue("constr_viol_tol", o.constr_viol_tol);
+  opt.SetIntegerValue("max_iter", o.max_iter);
+  opt.SetIntegerValue("print_level", o.print_level);
+  opt.SetStringValue("linear_solver", "mumps");
+  opt.SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
+  opt.SetIntegerValue("mumps_mem_percent", 50);
+  opt.SetStringValue("hessian_approximation", o.exact_hessian ? "exact" : "limited-memory");
+  opt.SetStringValue("mu_strategy", "adaptive");
+  opt.SetStringValue("fixed_variable_treatment", "make_parameter");
+  if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
+  if (o.derivative_test) {
+    opt.SetStringValue("derivative_test", o.exact_hessian ? "second-order" : "first-order");
+    opt.SetNumericValue("derivative_test_tol", o.derivative_test_tol);
+    opt.SetStringValue("derivative_test_print_all", "no");
+    opt.SetNumericValue("derivative_test_perturbation", 1e-7);
+    opt.SetNumericValue("point_perturbation_radius", 0.0);
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.status = "IPOPT initialisation failed";
+    return result;
+  }
+  nlp.eval_seconds = 0.0;
+  nlp.eval_calls = 0;
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, result);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(tnlp);
+  result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.eval_seconds = nlp.eval_seconds;
+  result.ipopt_seconds = result.total_seconds - result.eval_seconds;
+  if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
+  if (st == Ipopt::Solve_Succeeded) result.optimal = true;
+  if (!result.z.empty()) result.max_violation = max_violation(nlp, result.z);
+  return result;
+}
+
+}  // namespace gaits::opt

@@ -1,0 +1,159 @@
+#include "gaits/optimizer/nlp_blocks.hpp"
+
+#include <chrono>
+
+namespace gaits::opt {
+
+namespace {
+struct Timer {
+  double& acc;
+  long& calls;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  Timer(double& a, long& c) : acc(a), calls(c) {}
+  ~Timer() {
+    acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++calls;
+  }
+};
+}  // namespace
+
+void BlockNlp::finalize() {
+  std::map<std::pair<int, int>, int> jac, hess;
+  auto jac_slot = [&](int r, int c) {
+    auto it = jac.find({r, c});
+    if (it != jac.end()) return it->second;
+    const int k = static_cast<int>(jac_row.size());
+    jac.emplace(std::make_pair(r, c), k);
+    jac_row.push_back(r);
+    jac_col.push_back(c);
+    return k;
+  };
+  auto hess_slot = [&](int r, int c) {
+    if (r < c) std::swap(r, c);
+    auto it = hess.find({r, c});
+    if (it != hess.end()) return it->second;
+    const int k = static_cast<int>(hess_row.size());
+    hess.emplace(std::make_pair(r, c), k);
+    hess_row.push_back(r);
+    hess_col.push_back(c);
+    return k;
+  };
+  objective_hess_index.assign(num_vars, -1);
+  for (int i = 0; i < num_vars; ++i) {
+    if (objective_weight[i] > 0.0) objective_hess_index[i] = hess_slot(i, i);
+  }
+  block_jac_index_.clear();
+  block_hess_index_.clear();
+  for (const auto& b : blocks) {
+    const int n = static_cast<int>(b->vars.size()), m = static_cast<int>(b->rows.size());
+    std::vector<int> ji(static_cast<size_t>(m * n));
+    for (int r = 0; r < m; ++r) {
+      for (int c = 0; c < n; ++c) ji[r * n + c] = jac_slot(b->rows[r], b->vars[c]);
+    }
+    block_jac_index_.push_back(std::move(ji));
+    const int nl = b->n_nonlinear;
+    std::vector<int> hi(static_cast<size_t>(n * nl), -1);
+    for (int j = 0; j < nl; ++j) {
+      for (int a = 0; a < n; ++a) {
+        if (a < nl && a < j) continue;  // pair (a, j) with a < j handled as (j, a)
+        hi[a * nl + j] = hess_slot(b->vars[a], b->vars[j]);
+      }
+    }
+    block_hess_index_.push_back(std::move(hi));
+  }
+}
+
+double BlockNlp::objective(const double* x) const {
+  double f = 0.0;
+  for (int i = 0; i < num_vars; ++i) f += 0.5 * objective_weight[i] * x[i] * x[i];
+  return f;
+}
+
+void BlockNlp::objective_gradient(const double* x, double* grad) const {
+  for (int i = 0; i < num_vars; ++i) grad[i] = objective_weight[i] * x[i];
+}
+
+void BlockNlp::constraints(const double* x, double* g) const {
+  Timer t(eval_seconds, eval_calls);
+  std::fill(g, g + num_rows, 0.0);
+  std::vector<double> z, f;
+  for (const auto& b : blocks) {
+    const size_t n = b->vars.size(), m = b->rows.size();
+    z.resize(n);
+    f.resize(m);
+    for (size_t i = 0; i < n; ++i) z[i] = x[b->vars[i]];
+    b->evaluate(z.data(), f.data(), nullptr);
+    for (size_t r = 0; r < m; ++r) g[b->rows[r]] += f[r];
+  }
+}
+
+void BlockNlp::jacobian_values(const double* x, double* values) const {
+  Timer t(eval_seconds, eval_calls);
+  std::fill(values, values + jac_row.size(), 0.0);
+  std::vector<double> z, f, J;
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const Block& b = *blocks[k];
+    const size_t n = b.vars.size(), m = b.rows.size();
+    z.resize(n);
+    f.resize(m);
+    J.resize(m * n);
+    for (size_t i = 0; i < n; ++i) z[i] = x[b.vars[i]];
+    b.evaluate(z.data(), f.data(), J.data());
+    const std::vector<int>& idx = block_jac_index_[k];
+    for (size_t e = 0; e < m * n; ++e) values[idx[e]] += J[e];
+  }
+}
+
+void BlockNlp::hessian_values(const double* x, double sigma, const double* mu, double* values) const {
+  Timer t(eval_seconds, eval_calls);
+  std::fill(values, values + hess_row.size(), 0.0);
+  for (int i = 0; i < num_vars; ++i) {
+    if (objective_hess_index[i] >= 0) values[objective_hess_index[i]] += sigma * objective_weight[i];
+  }
+  std::vector<double> z, f, J, gp, gm, H;
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const Block& b = *blocks[k];
+    const int nl = b.n_nonlinear;
+    if (nl == 0) continue;
+    const int n = static_cast<int>(b.vars.size()), m = static_cast<int>(b.rows.size());
+    bool any = false;
+    for (int r = 0; r < m; ++r) any = any || mu[b.rows[r]] != 0.0;
+    if (!any) continue;
+    z.resize(n);
+    f.resize(m);
+    J.resize(static_cast<size_t>(m * n));
+    gp.resize(n);
+    gm.resize(n);
+    H.assign(static_cast<size_t>(n * nl), 0.0);
+    for (int i = 0; i < n; ++i) z[i] = x[b.vars[i]];
+    auto gradient = [&](std::vector<double>& g) {
+      b.evaluate(z.data(), f.data(), J.data());
+      for (int c = 0; c < n; ++c) {
+        double s = 0.0;
+        for (int r = 0; r < m; ++r) s += mu[b.rows[r]] * J[r * n + c];
+        g[c] = s;
+      }
+    };
+    for (int j = 0; j < nl; ++j) {
+      const double zj = z[j];
+      const double eps = kHessianStep * std::max(1.0, std::fabs(zj));
+      z[j] = zj + eps;
+      gradient(gp);
+      z[j] = zj - eps;
+      gradient(gm);
+      z[j] = zj;
+      for (int a = 0; a < n; ++a) H[a * nl + j] = (gp[a] - gm[a]) / (2.0 * eps);
+    }
+    const std::vector<int>& idx = block_hess_index_[k];
+    for (int j = 0; j < nl; ++j) {
+      for (int a = 0; a < n; ++a) {
+        const int slot = idx[a * nl + j];
+        if (slot < 0) continue;
+        const double v = a < nl ? 0.5 * (H[a * nl + j] + H[j * nl + a]) : H[a * nl + j];
+        values[slot] += v;
+      }
+    }
+  }
+}
+
+}  // namespace gaits::opt

@@ -1,0 +1,161 @@
+#pragma once
+// A sparse NLP assembled from small dense blocks (host-only).
+//
+// Every constraint row (and nothing else) is a sum of block contributions. A block reads a fixed
+// list of global variables z_b and adds f_b(z_b) (M rows) to a fixed list of global rows. Its dense
+// Jacobian ∂f_b/∂z_b comes from forward-mode AutoDiff with a FIXED-size derivative vector
+// (Eigen::AutoDiffScalar<Matrix<double, C, 1>>), seeded C variables per pass (chunking), so an
+// exact first derivative costs ⌈N/C⌉ evaluations in AD. The Jacobian structure of the NLP is the
+// union of the blocks' dense (row, variable) pairs, de-duplicated.
+//
+// Exact Hessian of the Lagrangian: for block b with multipliers μ_b, H_b = ∇²(μ_bᵀ f_b). Each block
+// lists its variables with the NONLINEAR ones first (n_nonlinear of them); the remaining ones enter
+// affinely once the nonlinear ones are fixed (e.g. q̈, u, λ in the equations of motion), so every
+// non-zero of H_b has at least one nonlinear index. The columns H_b[:, j], j < n_nonlinear, are
+// central differences of the AD gradient g(z) = J_b(z)ᵀ μ_b:
+//     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
+// whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative — exact for IPOPT's purposes. The
+// symmetric pairs within the nonlinear set are averaged. (Measured against nested AD in the tests.)
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace gaits::opt {
+
+constexpr double kHessianStep = 1e-5;
+
+class Block {
+ public:
+  virtual ~Block() = default;
+  std::vector<int> vars;  // global variable indices, nonlinear first
+  std::vector<int> rows;  // global constraint rows
+  int n_nonlinear = 0;
+  // f (M) and, if J != nullptr, the dense Jacobian (M × N, row-major).
+  virtual void evaluate(const double* z, double* f, double* J) const = 0;
+};
+
+// Block from a functor F with `static constexpr int kN, kM` and
+// `template <class S> void operator()(const S* z, S* f) const`.
+template <class F>
+class AdBlock final : public Block {
+ public:
+  static constexpr int kN = F::kN;
+  static constexpr int kM = F::kM;
+  static constexpr int kChunk = kN < 24 ? kN : 24;
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, kChunk, 1>>;
+
+  AdBlock(F f, std::vector<int> v, std::vector<int> r, int nonlinear) : f_(std::move(f)) {
+    vars = std::move(v);
+    rows = std::move(r);
+    n_nonlinear = nonlinear;
+  }
+
+  void evaluate(const double* z, double* f, double* J) const override {
+    if (J == nullptr) {
+      f_(z, f);
+      return;
+    }
+    AD za[kN];
+    AD fa[kM];
+    for (int first = 0; first < kN; first += kChunk) {
+      for (int i = 0; i < kN; ++i) {
+        za[i].value() = z[i];
+        za[i].derivatives().setZero();
+        if (i >= first && i < first + kChunk) za[i].derivatives()(i - first) = 1.0;
+      }
+      f_(za, fa);
+      const int cols = std::min(kChunk, kN - first);
+      for (int r = 0; r < kM; ++r) {
+        f[r] = fa[r].value();
+        for (int c = 0; c < cols; ++c) {
+          J[r * kN + first + c] = fa[r].derivatives().size() > 0 ? fa[r].derivatives()(c) : 0.0;
+        }
+      }
+    }
+  }
+
+ private:
+  F f_;
+};
+
+// f = A z with constant A (dense M × N, row-major); no Hessian.
+class LinearBlock final : public Block {
+ public:
+  LinearBlock(std::vector<int> v, std::vector<int> r, std::vector<double> a) : a_(std::move(a)) {
+    vars = std::move(v);
+    rows = std::move(r);
+  }
+  void evaluate(const double* z, double* f, double* J) const override {
+    const int n = static_cast<int>(vars.size()), m = static_cast<int>(rows.size());
+    for (int r = 0; r < m; ++r) {
+      double s = 0.0;
+      for (int c = 0; c < n; ++c) s += a_[r * n + c] * z[c];
+      f[r] = s;
+      if (J != nullptr) {
+        for (int c = 0; c < n; ++c) J[r * n + c] = a_[r * n + c];
+      }
+    }
+  }
+
+ private:
+  std::vector<double> a_;
+};
+
+// The assembled NLP: variables with bounds, rows with bounds, blocks, and a separable quadratic
+// objective ½ Σ w_i (z_i)² (w ≥ 0) — the gait objective is of this form.
+class BlockNlp {
+ public:
+  int num_vars = 0;
+  int num_rows = 0;
+  std::vector<double> x_lo, x_hi, x0;
+  std::vector<double> g_lo, g_hi;
+  std::vector<double> objective_weight;  // per variable, objective = ½ Σ w z²
+  std::vector<std::unique_ptr<Block>> blocks;
+
+  int add_vars(int n, double lo, double hi, double init) {
+    const int first = num_vars;
+    num_vars += n;
+    x_lo.resize(num_vars, lo);
+    x_hi.resize(num_vars, hi);
+    x0.resize(num_vars, init);
+    objective_weight.resize(num_vars, 0.0);
+    return first;
+  }
+  int add_rows(int n, double lo, double hi) {
+    const int first = num_rows;
+    num_rows += n;
+    g_lo.resize(num_rows, lo);
+    g_hi.resize(num_rows, hi);
+    return first;
+  }
+  void add_block(std::unique_ptr<Block> b) { blocks.push_back(std::move(b)); }
+
+  // Builds the de-duplicated Jacobian and Hessian structures and each block's scatter map.
+  void finalize();
+
+  double objective(const double* x) const;
+  void objective_gradient(const double* x, double* grad) const;
+  void constraints(const double* x, double* g) const;
+  void jacobian_values(const double* x, double* values) const;
+  // Lower triangle of σ ∇²f + Σ μ ∇²g.
+  void hessian_values(const double* x, double sigma, const double* mu, double* values) const;
+
+  std::vector<int> jac_row, jac_col;    // triplets
+  std::vector<int> hess_row, hess_col;  // triplets, row ≥ col
+  std::vector<int> objective_hess_index;  // per variable with w > 0, else −1
+
+  // Counters for the benchmark (seconds spent inside function evaluations).
+  mutable double eval_seconds = 0.0;
+  mutable long eval_calls = 0;
+
+ private:
+  std::vector<std::vector<int>> block_jac_index_;   // per block, M × N
+  std::vector<std::vector<int>> block_hess_index_;  // per block, N × n_nonlinear (−1: upper/dup)
+};
+
+}  // namespace gaits::opt

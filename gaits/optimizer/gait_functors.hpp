@@ -149,7 +149,13 @@ struct DoubleSupportStartFunctor {
     dynamics::compute_kinematics(gm->model, q, v, kin);
     dynamics::HolonomicConstraints<S, kNc, kNv> hc;
     dynamics::cassie_domain_constraints<S, kKind, CassieDomain::kDoubleSupport>(gm->model, gm->geometry, q, kin, hc);
-    for (int i = 0; i < 3; ++i) f[i] = hc.gamma(2 + i);
+    // Sole yaw measured heel → toe (the contact row's atan2 of toe → heel sits at ±π for a foot
+    // pointing forward, where it wraps).
+    const dynamics::Vector3<S> d = kin.R_WB[GM::foot_body(0)] * gm->geometry.sole_axis_foot[0].template cast<S>();
+    using std::atan2;
+    f[0] = hc.gamma(2);
+    f[1] = hc.gamma(3);
+    f[2] = atan2(-d(1), -d(0));
     f[3] = hc.gamma(10);
     for (int c = 0; c < kNc; ++c) {
       S r = S(0.0);
@@ -160,7 +166,7 @@ struct DoubleSupportStartFunctor {
   }
 };
 
-// Swing (right) sole height z [m] and yaw [rad]. z = [x]; nonlinear.
+// Swing (right) sole height z [m] and yaw [rad] (heel → toe direction). z = [x]; nonlinear.
 template <CassieModelKind kKind>
 struct SwingFootFunctor {
   using GM = GaitModel<kKind>;
@@ -179,7 +185,7 @@ struct SwingFootFunctor {
     const dynamics::Vector3<S> d = kin.R_WB[GM::foot_body(1)] * gm->geometry.sole_axis_foot[1].template cast<S>();
     using std::atan2;
     f[0] = p(2);
-    f[1] = atan2(d(1), d(0));
+    f[1] = atan2(-d(1), -d(0));  // heel → toe: 0 for a foot pointing forward
   }
 };
 

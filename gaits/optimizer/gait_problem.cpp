@@ -245,7 +245,7 @@ void GaitProblem<kKind>::build() {
                                   dynamics::cassie_detail::to_eigen(cassie::kFootToe_foot_m))
                                      .norm();
   auto friction = [&](const NodeVars& v, int foot_row) {
-    const int r = n.add_rows(8, -kInf, 0.0);
+    const int r = n.add_rows(8, -kInf, 0.0, "friction");
     const double mu = st.friction_mu;
     // columns: fx fy fz Mpitch Myaw
     std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
@@ -260,7 +260,7 @@ void GaitProblem<kKind>::build() {
     }
   };
   auto collocation = [&](const NodeVars& a, const NodeVars& b, int t_var, int intervals) {
-    const int r = n.add_rows(2 * nv, 0.0, 0.0);
+    const int r = n.add_rows(2 * nv, 0.0, 0.0, "collocation");
     const double inv_2n = 0.5 / intervals;
     for (int i = 0; i < nv; ++i) {
       n.add_block(ad(CollocationFunctor{inv_2n}, {t_var, a.x + i, b.x + i, a.xd + i, b.xd + i}, {r + i}, 1));
@@ -272,24 +272,24 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ds_intervals; ++k) {
     const NodeVars& v = ds_nodes[k];
     const double s = static_cast<double>(k) / st.ds_intervals;
-    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0);
+    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0, "ds dynamics k" + std::to_string(k));
     n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ds)}),
                    range(dyn, nv + nc_ds), 2 * nv));
     actuation(v, dyn);
-    const int out = n.add_rows(kDsOutputs, 0.0, 0.0);
+    const int out = n.add_rows(kDsOutputs, 0.0, 0.0, "ds outputs k" + std::to_string(k));
     n.add_block(ad(OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kDsOutputs), 2 * nv));
     outputs_alpha(out, kDsOutputs, alpha_ds, t_ds, 0, s);
     friction(v, 0);
     friction(v, 5);
     if (k == 0) {
-      const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0);
+      const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
       n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
       n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
       n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
                      range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
-      const int ys = n.add_rows(2 * kDsOutputs, 0.0, 0.0);
+      const int ys = n.add_rows(2 * kDsOutputs, 0.0, 0.0, "ds y0");
       n.add_block(ad(OutputStartFunctor<kKind, false>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
                      range(ys, 2 * kDsOutputs), 2 * nv));
       outputs_alpha(ys, kDsOutputs, alpha_ds, t_ds, 1, 0.0);
@@ -299,7 +299,7 @@ void GaitProblem<kKind>::build() {
   }
   // Lift: identity map, DS end = SS start.
   for (int part = 0; part < 2; ++part) {
-    const int r = n.add_rows(nv, 0.0, 0.0);
+    const int r = n.add_rows(nv, 0.0, 0.0, "lift");
     std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
     for (int i = 0; i < nv; ++i) {
       a[static_cast<size_t>(i * 2 * nv + i)] = -1.0;
@@ -313,17 +313,17 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ss_intervals; ++k) {
     const NodeVars& v = ss_nodes[k];
     const double s = static_cast<double>(k) / st.ss_intervals;
-    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0);
+    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0, "ss dynamics k" + std::to_string(k));
     n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ss)}),
                    range(dyn, nv + nc_ss), 2 * nv));
     actuation(v, dyn);
-    const int out = n.add_rows(kSsOutputs, 0.0, 0.0);
+    const int out = n.add_rows(kSsOutputs, 0.0, 0.0, "ss outputs k" + std::to_string(k));
     n.add_block(ad(OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
     outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
     friction(v, 0);
-    const int sw = n.add_rows(2, 0.0, st.max_swing_height_m);
+    const int sw = n.add_rows(2, 0.0, st.max_swing_height_m, "swing k" + std::to_string(k));
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;
     const int N = st.ss_intervals;
@@ -331,7 +331,7 @@ void GaitProblem<kKind>::build() {
     if (4 * k == N || 4 * k == 3 * N) n.g_lo[sw] = st.min_clearance_quarter_m;
     n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 2), nv));
     if (k == 0) {
-      const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0);
+      const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0, "ss y0");
       n.add_block(ad(OutputStartFunctor<kKind, true>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
                      range(ys, 2 * kSsOutputs), 2 * nv));
       outputs_alpha(ys, kSsOutputs, alpha_ss, t_ss, 1, 0.0);
@@ -343,11 +343,11 @@ void GaitProblem<kKind>::build() {
   {
     const NodeVars& e = ss_nodes.back();
     const NodeVars& b = ds_nodes.front();
-    const int r = n.add_rows(nv, 0.0, 0.0);
+    const int r = n.add_rows(nv, 0.0, 0.0, "impact");
     n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
                    cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(impulse, nc_ds)}), range(r, nv), nv));
     const Relabel<kKind> P;
-    const int rr = n.add_rows(nv, 0.0, 0.0);
+    const int rr = n.add_rows(nv, 0.0, 0.0, "relabel");
     std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
     for (int i = 0; i < nv; ++i) {
       a[static_cast<size_t>(i * 2 * nv + i)] = 1.0;

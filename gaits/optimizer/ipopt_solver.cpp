@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace gaits::opt {
 
@@ -120,6 +121,22 @@ double max_violation(const BlockNlp& nlp, const std::vector<double>& z) {
   return worst;
 }
 
+void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int count) {
+  std::vector<double> g(static_cast<size_t>(nlp.num_rows));
+  nlp.constraints(z.data(), g.data());
+  std::vector<std::pair<double, int>> v;
+  for (int i = 0; i < nlp.num_rows; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    v.push_back({std::max({0.0, nlp.g_lo[k] - g[k], g[k] - nlp.g_hi[k]}), i});
+  }
+  std::sort(v.rbegin(), v.rend());
+  for (int i = 0; i < count && i < static_cast<int>(v.size()); ++i) {
+    const size_t k = static_cast<size_t>(v[static_cast<size_t>(i)].second);
+    std::printf("  %-28s g %+.4e  [%+.3e, %+.3e]  viol %.3e\n", nlp.row_label[k].c_str(), g[k], nlp.g_lo[k],
+                nlp.g_hi[k], v[static_cast<size_t>(i)].first);
+  }
+}
+
 SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   SolveResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -157,6 +174,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   if (st == Ipopt::Solve_Succeeded) result.optimal = true;
   if (!result.z.empty()) result.max_violation = max_violation(nlp, result.z);
+  if (!result.z.empty() && o.print_level > 0 && !result.optimal) print_worst_rows(nlp, result.z, 15);
   return result;
 }
 

@@ -39,4 +39,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& options);
 // Max bound violation of the rows and variables at z.
 double max_violation(const BlockNlp& nlp, const std::vector<double>& z);
 
+// Prints the `count` most violated rows (label, value, bounds) to stdout.
+void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int count);
+
 }  // namespace gaits::opt

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -126,13 +127,15 @@ class BlockNlp {
     objective_weight.resize(num_vars, 0.0);
     return first;
   }
-  int add_rows(int n, double lo, double hi) {
+  int add_rows(int n, double lo, double hi, const std::string& label = "") {
     const int first = num_rows;
     num_rows += n;
     g_lo.resize(num_rows, lo);
     g_hi.resize(num_rows, hi);
+    for (int i = 0; i < n; ++i) row_label.push_back(label + "[" + std::to_string(i) + "]");
     return first;
   }
+  std::vector<std::string> row_label;  // for diagnostics
   void add_block(std::unique_ptr<Block> b) { blocks.push_back(std::move(b)); }
 
   // Builds the de-duplicated Jacobian and Hessian structures and each block's scatter map.

@@ -60,8 +60,10 @@ CPPUTEST_LIBS := -lCppUTestExt -lCppUTest
 HOST_ONLY_PATTERNS := host_sim/% tests/% gaits/optimizer/% hal/host/% hal/posix/% hal/replay/% hal/udp/%
 
 # Variants: host (optimised, the programs and the plain test run) and asan (sanitised tests).
-VARIANT_FLAGS_host := -O2 -g -DNDEBUG
-VARIANT_FLAGS_asan := -O1 -g -fsanitize=address,undefined -fno-sanitize=vptr \
+# -g1 (line tables only): the template-heavy dynamics/AD code compiles a third faster and its
+# objects are ~8x smaller than with -g, and sanitizer reports still name file and line.
+VARIANT_FLAGS_host := -O2 -g1 -DNDEBUG
+VARIANT_FLAGS_asan := -O1 -g1 -fsanitize=address,undefined -fno-sanitize=vptr \
                       -fno-sanitize-recover=all -fno-omit-frame-pointer
 VARIANT_LDFLAGS_asan := -fsanitize=address,undefined
 
@@ -126,14 +128,14 @@ $(BUILD)/$(1)/lib/libhal_host.a: $(call obj,$(1),$(call find_cpp,hal/host))
 $(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
 $(BUILD)/$(1)/lib/libhal_udp.a: $(call obj,$(1),$(call find_cpp,hal/udp))
 
-$(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libgait_optimizer.a $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
+$(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
                   $(BUILD)/$(1)/lib/libcassie_core.a
 $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.a \
                   $(BUILD)/$(1)/lib/libhal_posix.a $(BUILD)/$(1)/lib/libcassie_core.a
 
 $(BUILD)/$(1)/tests/unit_tests: $(call obj,$(1),$(UNIT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_UNIT_LIBS) $(call list_file,$(1)_unit_tests)
 	@mkdir -p $$(@D)
-	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(IPOPT_LIBS) $(CPPUTEST_LIBS)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_UNIT_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
 $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_SIM_LIBS) $(call list_file,$(1)_sim_tests)
 	@mkdir -p $$(@D)
@@ -166,7 +168,7 @@ $(BUILD)/host/cassie-fw-udp: $(BUILD)/host/obj/firmware/main.o $(FW_UDP_LIBS)
 
 HOST_PROGRAMS := $(HOST_SIM_APPS) $(GAIT_OPT_APPS) $(if $(wildcard hal/udp/*.cpp),$(BUILD)/host/cassie-fw-udp)
 # Closed-loop suites also start host programs (UDP loopback tests).
-$(BUILD)/host/tests/sim_tests $(BUILD)/asan/tests/sim_tests: | $(HOST_PROGRAMS)
+$(BUILD)/host/tests/sim_tests $(BUILD)/asan/tests/sim_tests: | $(BUILD)/host/cassie-sim $(BUILD)/host/cassie-fw-udp
 .PHONY: host
 host: $(HOST_PROGRAMS)
 

@@ -1,9 +1,11 @@
 #include "firmware/estimator_stage.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "algorithms/cassie/cassie_parameters.hpp"
 #include "algorithms/cassie/leg_geometry.hpp"
+#include "algorithms/cassie/leg_kinematics.hpp"
 #include "algorithms/estimation/contact_ekf.hpp"
 #include "algorithms/estimation/leg_measurement.hpp"
 #include "algorithms/estimation/so3.hpp"
@@ -42,45 +44,6 @@ estimation::LegSensors leg_sensors(const hal::SensorFrame& f, int leg) {
   return s;
 }
 
-Eigen::Matrix3d rotation_from(const double (&q)[4]) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  Eigen::Matrix3d R;
-  R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-  return R;
-}
-
-void quaternion_from(const Eigen::Matrix3d& R, double (&q)[4]) {
-  // Shepperd's method: pick the largest diagonal combination for accuracy.
-  const double t = R.trace();
-  if (t > 0.0) {
-    const double s = 2.0 * std::sqrt(1.0 + t);
-    q[0] = 0.25 * s;
-    q[1] = (R(2, 1) - R(1, 2)) / s;
-    q[2] = (R(0, 2) - R(2, 0)) / s;
-    q[3] = (R(1, 0) - R(0, 1)) / s;
-  } else if (R(0, 0) > R(1, 1) && R(0, 0) > R(2, 2)) {
-    const double s = 2.0 * std::sqrt(1.0 + R(0, 0) - R(1, 1) - R(2, 2));
-    q[0] = (R(2, 1) - R(1, 2)) / s;
-    q[1] = 0.25 * s;
-    q[2] = (R(0, 1) + R(1, 0)) / s;
-    q[3] = (R(0, 2) + R(2, 0)) / s;
-  } else if (R(1, 1) > R(2, 2)) {
-    const double s = 2.0 * std::sqrt(1.0 + R(1, 1) - R(0, 0) - R(2, 2));
-    q[0] = (R(0, 2) - R(2, 0)) / s;
-    q[1] = (R(0, 1) + R(1, 0)) / s;
-    q[2] = 0.25 * s;
-    q[3] = (R(1, 2) + R(2, 1)) / s;
-  } else {
-    const double s = 2.0 * std::sqrt(1.0 + R(2, 2) - R(0, 0) - R(1, 1));
-    q[0] = (R(1, 0) - R(0, 1)) / s;
-    q[1] = (R(0, 2) + R(2, 0)) / s;
-    q[2] = (R(1, 2) + R(2, 1)) / s;
-    q[3] = 0.25 * s;
-  }
-}
-
 void publish(const estimation::LegMeasurementResult (&legs)[2], const Eigen::Vector3d& w_I,
              uint32_t sequence, Estimate& out) {
   const Eigen::Matrix3d& R = g_ekf.R_WI;  // IMU axes = pelvis axes: R_WB = R_WI
@@ -90,7 +53,11 @@ void publish(const estimation::LegMeasurementResult (&legs)[2], const Eigen::Vec
   const double yaw = std::atan2(R(1, 0), R(0, 0));
   const double c = std::cos(yaw), s = std::sin(yaw);
   const Eigen::Vector3d v_H(c * v_WB.x() + s * v_WB.y(), -s * v_WB.x() + c * v_WB.y(), v_WB.z());
-  quaternion_from(R, out.q_WB_wxyz);
+  const Eigen::Quaterniond q_WB(R);
+  out.q_WB_wxyz[0] = q_WB.w();
+  out.q_WB_wxyz[1] = q_WB.x();
+  out.q_WB_wxyz[2] = q_WB.y();
+  out.q_WB_wxyz[3] = q_WB.z();
   for (int i = 0; i < 3; ++i) {
     out.p_WB_m[i] = p_WB(i);
     out.v_WB_W_m_s[i] = v_WB(i);
@@ -134,7 +101,8 @@ EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc
   acc = ImuAccumulator{};
   ++g_stats.runs;
 
-  const Eigen::Matrix3d R_WI = rotation_from(frame.imu.q_WI_wxyz);
+  const double* q = frame.imu.q_WI_wxyz;
+  const Eigen::Matrix3d R_WI = cassie::rotation_from_quaternion(q[0], q[1], q[2], q[3]);
   const Eigen::Vector3d gravity_I = R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, -kEkfConfig.gravity_m_s2);
   estimation::LegMeasurementResult legs[2];
   estimation::LegMeasurement measurements[2];

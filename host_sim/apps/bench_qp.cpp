@@ -1,15 +1,11 @@
 // Benchmark of the dual active-set QP solver (algorithms/qp/qp_dual_active_set.hpp).
 //
-//   build/host/bench_qp [repetitions [line]]     (default 50 repetitions, all six lines)
+//   build/host/bench_qp [--case NAME]     (run by `make bench`: µs and instructions per solve)
 //
 // Solves a fixed, seeded set of problems of two sizes — the estimator's (27 variables, a box on
 // the 6 contact coordinates, no general rows) and a 40-variable × 32-row one — cold, and as a
-// drifting sequence both cold and hot-started from the previous active set, `repetitions` times
-// each, and prints the mean µs per solve and the mean adds + drops. For instruction counts run one
-// repetition of one line (1..6, in the printed order) under callgrind and divide the inclusive
-// cost of qp::solve_qp by the number of calls the program prints:
-//   valgrind --tool=callgrind --callgrind-out-file=build/bench/qp.callgrind build/host/bench_qp 1 3
-//   callgrind_annotate --inclusive=yes build/bench/qp.callgrind | grep 'qp::solve_qp<'
+// drifting sequence both cold and hot-started from the previous active set; prints the mean
+// iterations (adds + drops) per solve, then the bench harness's per-solve figures.
 #include <Eigen/Core>
 #include <chrono>
 #include <cmath>
@@ -18,13 +14,15 @@
 #include <limits>
 #include <random>
 
+#include <valgrind/callgrind.h>
+
 #include "algorithms/qp/qp_dual_active_set.hpp"
+#include "host_sim/bench/bench_harness.hpp"
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kProblemsPerSet = 200;
-long g_solve_calls = 0;
 
 template <int N, int M>
 struct ProblemSet {
@@ -104,7 +102,6 @@ Timing run(const ProblemSet<N, M>& set, bool hot, int repetitions) {
     for (int n = 0; n < kProblemsPerSet; ++n) {
       const qp::QpStatus status = hot ? qp::solve_qp(set.problems[n], config, &s.active_set, w, s)
                                       : qp::solve_qp(set.problems[n], config, w, s);
-      ++g_solve_calls;
       if (status != qp::QpStatus::kOptimal) ++timing.non_optimal;
       changes += s.iterations + s.warm_start_changes;
       iterations += s.iterations;
@@ -132,29 +129,47 @@ ProblemSet<27, 0> g_estimator_drift;
 ProblemSet<40, 32> g_large_random;
 ProblemSet<40, 32> g_large_drift;
 
+// Harness cases: one solve per call, cycling through a set (hot cases keep the previous active set).
+template <int N, int M>
+void solve_next(const ProblemSet<N, M>& set, bool hot) {
+  static qp::QpWorkspace<N, M> w;
+  static qp::QpSolution<N, M> s;
+  static int next = 0;
+  static const qp::QpConfig config;
+  const qp::QpProblem<N, M>& p = set.problems[next];
+  next = (next + 1) % kProblemsPerSet;
+  if (hot) {
+    qp::solve_qp(p, config, &s.active_set, w, s);
+  } else {
+    qp::solve_qp(p, config, w, s);
+  }
+  bench::keep(s.objective);
+}
+
+const bench::Case kCases[] = {
+    {"qp.estimator_27x0.random_cold", [] { solve_next(g_estimator_random, false); }},
+    {"qp.estimator_27x0.drifting_hot", [] { solve_next(g_estimator_drift, true); }},
+    {"qp.dense_40x32.random_cold", [] { solve_next(g_large_random, false); }},
+    {"qp.dense_40x32.drifting_cold", [] { solve_next(g_large_drift, false); }},
+    {"qp.dense_40x32.drifting_hot", [] { solve_next(g_large_drift, true); }},
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repetitions = argc > 1 ? std::atoi(argv[1]) : 50;
-  const int only = argc > 2 ? std::atoi(argv[2]) : 0;
-  if (repetitions < 1 || only < 0 || only > 6) {
-    std::fprintf(stderr, "usage: %s [repetitions >= 1 [line 1..6]]\n", argv[0]);
-    return 2;
-  }
   make_set(1, false, kContactCoords, 6, g_estimator_random);
   make_set(2, true, kContactCoords, 6, g_estimator_drift);
   make_set(3, false, nullptr, 0, g_large_random);
   make_set(4, true, nullptr, 0, g_large_drift);
   Eigen::internal::set_is_malloc_allowed(false);  // the solver must not allocate (asserts if it does)
-  std::printf("bench_qp: %d repetitions of %d problems per line (workspace %zu B and %zu B)\n",
-              repetitions, kProblemsPerSet, sizeof(qp::QpWorkspace<27, 0>), sizeof(qp::QpWorkspace<40, 32>));
-  const auto want = [only](int line) { return only == 0 || only == line; };
-  if (want(1)) print("27 vars, box on 6: random, cold", run(g_estimator_random, false, repetitions));
-  if (want(2)) print("27 vars, box on 6: drifting, cold", run(g_estimator_drift, false, repetitions));
-  if (want(3)) print("27 vars, box on 6: drifting, hot start", run(g_estimator_drift, true, repetitions));
-  if (want(4)) print("40 vars x 32 rows: random, cold", run(g_large_random, false, repetitions));
-  if (want(5)) print("40 vars x 32 rows: drifting, cold", run(g_large_drift, false, repetitions));
-  if (want(6)) print("40 vars x 32 rows: drifting, hot start", run(g_large_drift, true, repetitions));
-  std::printf("solve_qp calls: %ld\n", g_solve_calls);
-  return 0;
+  if (!RUNNING_ON_VALGRIND) {
+    // Iteration counts (what hot start saves), from full passes over each set.
+    print("27 vars, box on 6: random, cold", run(g_estimator_random, false, 2));
+    print("27 vars, box on 6: drifting, cold", run(g_estimator_drift, false, 2));
+    print("27 vars, box on 6: drifting, hot start", run(g_estimator_drift, true, 2));
+    print("40 vars x 32 rows: random, cold", run(g_large_random, false, 2));
+    print("40 vars x 32 rows: drifting, cold", run(g_large_drift, false, 2));
+    print("40 vars x 32 rows: drifting, hot start", run(g_large_drift, true, 2));
+  }
+  return bench::run(argc, argv, kCases, static_cast<int>(sizeof kCases / sizeof kCases[0]));
 }

@@ -1,5 +1,7 @@
 #include "host_sim/model/cassie_mjcf.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -34,11 +36,21 @@ class Writer {
   std::string out_;
 };
 
+// Principal moments and axes computed here in double precision and written as diaginertia + quat:
+// MuJoCo's own diagonalisation of `fullinertia` perturbs the inertia by ~3e-7 relative (it goes
+// through single precision), which the dynamics cross-checks against mj_fullM would see.
 std::string inertial_tag(const Inertial& in) {
   const SymInertia& i = in.inertia;
-  return "<inertial pos=\"" + vec(in.com_m) + "\" mass=\"" + num(in.mass_kg) + "\" fullinertia=\"" +
-         num(i.xx) + " " + num(i.yy) + " " + num(i.zz) + " " + num(i.xy) + " " + num(i.xz) + " " +
-         num(i.yz) + "\"/>";
+  Eigen::Matrix3d I;
+  I << i.xx, i.xy, i.xz, i.xy, i.yy, i.yz, i.xz, i.yz, i.zz;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(I);
+  Eigen::Matrix3d axes = eigen.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+  const Eigen::Quaterniond q(axes);
+  const Eigen::Vector3d d = eigen.eigenvalues();
+  return "<inertial pos=\"" + vec(in.com_m) + "\" mass=\"" + num(in.mass_kg) + "\" diaginertia=\"" + num(d.x()) +
+         " " + num(d.y()) + " " + num(d.z()) + "\" quat=\"" + num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " +
+         num(q.z()) + "\"/>";
 }
 
 // Joint tag of a sim-model body; spring stiffness/damping of shin and heel spring from options.

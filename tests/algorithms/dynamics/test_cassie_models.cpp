@@ -2,11 +2,11 @@
 // on the reduced models generated from the same table by host_sim/model/cassie_mjcf.cpp: mass
 // matrix (mj_fullM) and bias forces (qfrc_bias) on 200 random states each, and the total mass.
 //
-// MuJoCo compiles `fullinertia` into principal moments + a float-converted orientation (mju_eig3),
-// which perturbs the lumped inertias by up to ~2e-8 kg m² (3e-7 relative, simple-model knee). So
-// there are two checks per model: (1) the algorithm, with the model's inertias taken from MuJoCo's
-// compiled body_mass/ipos/iquat/inertia, to < 1e-9 relative; (2) the table-built model as is, to
-// the precision of MuJoCo's inertia compilation (< 5e-8 relative).
+// Two checks per model: (1) the algorithm, with the model's inertias taken from MuJoCo's compiled
+// body_mass/ipos/iquat/inertia; (2) the table-built model as is. Both to < 1e-9 relative. (2) holds
+// because the generator writes principal moments and axes computed in double (diaginertia + quat):
+// MuJoCo's own diagonalisation of `fullinertia` goes through single precision and perturbed the
+// lumped simple-model knee inertia by 3e-7 relative.
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
@@ -123,8 +123,8 @@ TEST(CassieModels, FullModelMassMatrixAndBiasMatchMujocoReducedModel) {
   check_against_mujoco<CassieModelKind::kFull>(model, false, host_sim::cassie_full_reduced_mjcf(), 200, worst_D,
                                                worst_h);
   std::printf("[full, table inertia] worst relative D %.3g, h %.3g\n", worst_D, worst_h);
-  CHECK_TEXT(worst_D < 5e-8, "D(q) of the table model differs from mj_fullM");
-  CHECK_TEXT(worst_h < 5e-8, "h(q, v) of the table model differs from qfrc_bias");
+  CHECK_TEXT(worst_D < 1e-9, "D(q) of the table model differs from mj_fullM");
+  CHECK_TEXT(worst_h < 1e-9, "h(q, v) of the table model differs from qfrc_bias");
 }
 
 TEST(CassieModels, SimpleModelMassMatrixAndBiasMatchMujocoReducedModel) {
@@ -139,6 +139,6 @@ TEST(CassieModels, SimpleModelMassMatrixAndBiasMatchMujocoReducedModel) {
   check_against_mujoco<CassieModelKind::kSimple>(model, false, host_sim::cassie_simple_reduced_mjcf(), 200, worst_D,
                                                  worst_h);
   std::printf("[simple, table inertia] worst relative D %.3g, h %.3g\n", worst_D, worst_h);
-  CHECK_TEXT(worst_D < 5e-8, "D(q) of the table model differs from mj_fullM");
-  CHECK_TEXT(worst_h < 5e-8, "h(q, v) of the table model differs from qfrc_bias");
+  CHECK_TEXT(worst_D < 1e-9, "D(q) of the table model differs from mj_fullM");
+  CHECK_TEXT(worst_h < 1e-9, "h(q, v) of the table model differs from qfrc_bias");
 }

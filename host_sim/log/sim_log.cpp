@@ -88,14 +88,26 @@ void visit_columns(const LogSample& s, Emit&& emit) {
        s.firmware_present ? static_cast<double>(s.frame_sequence) : nan);
   emit("fw_frames_rejected", "-", "frames rejected by sensor validation so far",
        s.firmware_present ? static_cast<double>(s.frames_rejected) : nan);
+  for (int i = 0; i < 3; ++i) {
+    emit(std::string("fw_p_WB_") + kAxis[i] + "_m", "m", "estimated pelvis position, W (EKF; z = 0 at the first stance ankle)",
+         s.firmware_present ? s.fw_p_WB_m[i] : nan);
+  }
   for (int i = 0; i < 4; ++i) {
-    emit(std::string("fw_q_WB_") + kQuat[i], "-", "attitude the firmware holds (its estimator input/output today)",
+    emit(std::string("fw_q_WB_") + kQuat[i], "-", "estimated pelvis attitude (EKF), world-from-pelvis",
          s.firmware_present ? s.fw_q_WB_wxyz[i] : nan);
   }
   for (int i = 0; i < 3; ++i) {
-    emit(std::string("fw_w_WB_B_") + kAxis[i] + "_rad_s", "rad/s", "pelvis rate the firmware holds, pelvis frame",
+    emit(std::string("fw_v_WB_W_") + kAxis[i] + "_m_s", "m/s", "estimated pelvis velocity, W (EKF)",
+         s.firmware_present ? s.fw_v_WB_W_m_s[i] : nan);
+  }
+  for (int i = 0; i < 3; ++i) {
+    emit(std::string("fw_w_WB_B_") + kAxis[i] + "_rad_s", "rad/s", "estimated pelvis rate, pelvis frame (gyro less EKF bias)",
          s.firmware_present ? s.fw_w_WB_B_rad_s[i] : nan);
   }
+  emit("fw_contact_left", "0/1", "firmware contact classifier (75 N / 5 ms), left",
+       s.firmware_present ? (s.fw_contact[0] ? 1.0 : 0.0) : nan);
+  emit("fw_contact_right", "0/1", "firmware contact classifier (75 N / 5 ms), right",
+       s.firmware_present ? (s.fw_contact[1] ? 1.0 : 0.0) : nan);
   for (int i = 0; i < 10; ++i) {
     emit(std::string("cmd_") + kDriveNames[i] + "_Nm", "N·m",
          "torque command applied in this step (joint side, before the drive model)", s.command_Nm[i]);

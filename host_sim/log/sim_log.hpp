@@ -38,8 +38,12 @@ struct LogSample {
   int mode = -1;                 // fw::Mode: 0 STARTUP, 1 RUN, 2 DAMPING, 3 FAULT_STOP
   uint32_t frame_sequence = 0;   // sequence of the latest valid frame the firmware holds
   uint32_t frames_rejected = 0;  // cumulative
+  // The firmware's floating-base estimate (fw::firmware_estimate(): the contact-aided EKF).
+  double fw_p_WB_m[3] = {0.0, 0.0, 0.0};
   double fw_q_WB_wxyz[4] = {1.0, 0.0, 0.0, 0.0};
+  double fw_v_WB_W_m_s[3] = {0.0, 0.0, 0.0};
   double fw_w_WB_B_rad_s[3] = {0.0, 0.0, 0.0};
+  bool fw_contact[2] = {false, false};
   double command_Nm[10] = {};
   double grf_W_N[2][3] = {};
   bool contact[2] = {false, false};

@@ -161,8 +161,14 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
       const hal::SensorFrame& held = fw::firmware_latest_valid_frame();
       sample.frame_sequence = held.sequence;
       sample.frames_rejected = fw::firmware_input_stats().frames_rejected;
-      for (int i = 0; i < 4; ++i) sample.fw_q_WB_wxyz[i] = held.imu.q_WI_wxyz[i];
-      for (int i = 0; i < 3; ++i) sample.fw_w_WB_B_rad_s[i] = held.imu.w_WI_I_rad_s[i];
+      const fw::Estimate& estimate = fw::firmware_estimate();
+      for (int i = 0; i < 4; ++i) sample.fw_q_WB_wxyz[i] = estimate.q_WB_wxyz[i];
+      for (int i = 0; i < 3; ++i) {
+        sample.fw_p_WB_m[i] = estimate.p_WB_m[i];
+        sample.fw_v_WB_W_m_s[i] = estimate.v_WB_W_m_s[i];
+        sample.fw_w_WB_B_rad_s[i] = estimate.w_WB_B_rad_s[i];
+      }
+      for (int leg = 0; leg < 2; ++leg) sample.fw_contact[leg] = estimate.contact[leg];
       const cassie_udp::CassieUserIn& command = hal::host::last_applied_command();
       for (int i = 0; i < 10; ++i) sample.command_Nm[i] = command.torque[i];
       log.write(sample);

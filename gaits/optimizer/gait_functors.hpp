@@ -46,7 +46,9 @@ struct DynamicsFunctor {
   }
 };
 
-// C2 output dynamics, actual part: ÿ^a + k_d ẏ^a + k_p y^a (the Bézier part is AlphaFunctor).
+// C2 output dynamics, actual part: y^a + (k_d ẏ^a + ÿ^a) / k_p (the Bézier part is AlphaFunctor).
+// Divided by k_p so that the residual is an output error in the output's own unit (m or rad): the
+// constraint violation IPOPT reports is then directly the tracking error of the gait.
 // z = [x, ẋ, ẍ]; nonlinear: x, ẋ.
 template <CassieModelKind kKind, bool kSingleSupport>
 struct OutputDynamicsFunctor {
@@ -61,7 +63,7 @@ struct OutputDynamicsFunctor {
   void operator()(const S* z, S* f) const {
     S y[kOut], yd[kOut], ydd[kOut];
     gait_outputs<S, kKind, kSingleSupport>(*gm, z, z + kNv, z + 2 * kNv, y, yd, ydd);
-    for (int i = 0; i < kOut; ++i) f[i] = ydd[i] + kd * yd[i] + kp * y[i];
+    for (int i = 0; i < kOut; ++i) f[i] = y[i] + (kd * yd[i] + ydd[i]) / kp;
   }
 };
 
@@ -88,7 +90,7 @@ struct OutputStartFunctor {
 };
 
 // Bézier part of one output row at phase s of a domain of duration T:
-//   mode 0: −(B''(s)/T² + k_d B'(s)/T + k_p B(s)),  mode 1: −B(s),  mode 2: −B'(s)/T.
+//   mode 0: −(B(s) + (B''(s)/T² + k_d B'(s)/T) / k_p),  mode 1: −B(s),  mode 2: −B'(s)/T.
 // z = [T, α_0..α_6]; nonlinear: T.
 struct AlphaFunctor {
   static constexpr int kN = 1 + kBezierCoefficients;
@@ -101,8 +103,8 @@ struct AlphaFunctor {
     const S* alpha = z + 1;
     const double ss = s;
     if (mode == 0) {
-      f[0] = -(bezier_d2<S>(alpha, S(ss)) / (T * T) + kd * bezier_d1<S>(alpha, S(ss)) / T +
-               kp * bezier_value<S>(alpha, S(ss)));
+      f[0] = -(bezier_value<S>(alpha, S(ss)) +
+               (bezier_d2<S>(alpha, S(ss)) / (T * T) + kd * bezier_d1<S>(alpha, S(ss)) / T) / kp);
     } else if (mode == 1) {
       f[0] = -bezier_value<S>(alpha, S(ss));
     } else {

@@ -19,6 +19,7 @@
 #include "algorithms/dynamics/cassie_models.hpp"
 #include "algorithms/dynamics/inverse_dynamics.hpp"
 #include "algorithms/dynamics/tree_kinematics.hpp"
+#include "gaits/gait_table.hpp"
 
 namespace gaits::opt {
 
@@ -28,6 +29,13 @@ using dynamics::CassieModelTraits;
 
 // p̄_com = p_b + R [0, 0, −0.125]ᵀ (paper Sec. II-C).
 constexpr double kAverageComOffsetZ_m = -0.125;
+
+// Half the heel-to-toe length of the sole line (ZMP bound |M_pitch| ≤ ½ l f_z).
+inline double half_sole_length_m() {
+  const cassie::Vec3& h = cassie::kFootHeel_foot_m;
+  const cassie::Vec3& t = cassie::kFootToe_foot_m;
+  return 0.5 * std::sqrt((h.x - t.x) * (h.x - t.x) + (h.y - t.y) * (h.y - t.y) + (h.z - t.z) * (h.z - t.z));
+}
 
 template <CassieModelKind kKind>
 struct GaitModel {
@@ -127,12 +135,10 @@ struct Relabel {
   }
 };
 
-// Number of outputs per domain. SS (paper y^a): p̄_com − p_st (3), θ_hy^st, p̄_com − p_sw (3),
-// θ_hy^sw, swing foot pitch. DS: p̄_com − p_st (3), θ_hy^st, pelvis roll, pelvis pitch (both feet
-// hold their yaw, so the two hip yaws would be nearly dependent; roll and pitch complete the
-// pelvis pose, the 6 DOF of the simple model in DS).
-constexpr int kSsOutputs = 9;
-constexpr int kDsOutputs = 6;
+// Outputs per domain (gaits/gait_table.hpp: kSsOutputs, kDsOutputs). SS (paper y^a): p̄_com − p_st
+// (3), θ_hy^st, p̄_com − p_sw (3), θ_hy^sw, swing foot pitch. DS: p̄_com − p_st (3), θ_hy^st, pelvis
+// roll, pelvis pitch (both feet hold their yaw, so the two hip yaws would be nearly dependent; roll
+// and pitch complete the pelvis pose, the 6 DOF of the simple model in DS).
 
 // y^a, ẏ^a, ÿ^a at (x, ẋ, ẍ), with spring deflections (and their rates) zeroed (paper Sec. II-C).
 // Stance leg = left (the NLP's SS domain is left stance). Positions in world axes [m]; foot pitch

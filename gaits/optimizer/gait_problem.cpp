@@ -13,6 +13,16 @@ namespace gaits::opt {
 namespace {
 constexpr double kInf = 2e19;  // IPOPT's default "infinity" threshold is 1e19
 
+// Typical magnitudes (the inverse is IPOPT's user scaling, nlp_blocks.hpp): node accelerations
+// ~10 m/s² or rad/s², motor torques ~50 N·m, contact and loop forces ~100 N (a third of the weight),
+// impact impulses ~10 N·s; residuals of the equations of motion ~100 N, of ḧ = 0 ~10 m/s², of the
+// impact ~10 N·s (the output rows are in metres or radians already).
+constexpr double kAccelerationScale = 10.0;
+constexpr double kTorqueScale = 50.0;
+constexpr double kForceScale = 100.0;
+constexpr double kImpulseScale = 10.0;
+constexpr int kStanceToeMotor = 4;  // left toe (motor order: hip roll, hip yaw, hip pitch, knee, toe)
+
 template <class F>
 std::unique_ptr<Block> ad(F f, std::vector<int> vars, std::vector<int> rows, int nonlinear) {
   return std::make_unique<AdBlock<F>>(std::move(f), std::move(vars), std::move(rows), nonlinear);
@@ -50,13 +60,13 @@ cassie::LegJoint full_joint(int j) {
 std::string GaitSettings::hash() const {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
-                "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
-                ds_intervals, ss_intervals, ss_duration_s, ds_duration_lo_s, ds_duration_hi_s, friction_mu,
+                "%.17g %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
+                "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
+                vx_mps, ds_intervals, ss_intervals, ss_duration_s, ds_duration_lo_s, ds_duration_hi_s, friction_mu,
                 torsion_arm_m, min_clearance_mid_m, min_clearance_quarter_m, max_swing_height_m, step_width_lo_m,
                 step_width_hi_m, pelvis_z_lo_m, pelvis_z_hi_m, roll_max_rad, pitch_lo_rad, pitch_hi_rad, yaw_max_rad,
                 hip_yaw_max_rad, swing_yaw_max_rad, kp, kd, torque_weight, max_base_speed_mps, max_base_rate_radps,
-                max_passive_rate_radps, max_acceleration, 0.0);
+                max_passive_rate_radps, max_acceleration);
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {
     h ^= static_cast<unsigned char>(*p);
@@ -169,9 +179,9 @@ void GaitProblem<kKind>::build() {
     NodeVars v;
     v.x = n.add_vars(nv, 0, 0, 0);
     v.xd = n.add_vars(nv, 0, 0, 0);
-    v.xdd = n.add_vars(nv, -st.max_acceleration, st.max_acceleration, 0.0);
-    v.u = n.add_vars(nm, 0, 0, 0);
-    v.lambda = n.add_vars(nc, -kInf, kInf, 0.0);
+    v.xdd = n.add_vars(nv, -st.max_acceleration, st.max_acceleration, 0.0, 1.0 / kAccelerationScale);
+    v.u = n.add_vars(nm, 0, 0, 0, 1.0 / kTorqueScale);
+    v.lambda = n.add_vars(nc, -kInf, kInf, 0.0, 1.0 / kForceScale);
     v.num_lambda = nc;
     for (int i = 0; i < nv; ++i) {
       n.x_lo[v.x + i] = x_lo[i];
@@ -199,6 +209,9 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ss_intervals; ++k) {
     NodeVars v = add_node(nc_ss);
     n.x_lo[v.lambda + 2] = 0.0;
+    // Stance (left) toe unpowered in SS (gait-design-facts: seed authors' bound): the flat foot
+    // takes the ankle moment, and 9 motors for 9 outputs make the output controller square.
+    n.x_lo[v.u + kStanceToeMotor] = n.x_hi[v.u + kStanceToeMotor] = 0.0;
     n.x0[v.lambda + 2] = weight_N;
     ss_nodes.push_back(v);
   }
@@ -219,7 +232,7 @@ void GaitProblem<kKind>::build() {
   alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
   t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s, 0.5 * (st.ds_duration_lo_s + st.ds_duration_hi_s));
   t_ss = n.add_vars(1, st.ss_duration_s, st.ss_duration_s, st.ss_duration_s);
-  impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0);
+  impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0, 1.0 / kImpulseScale);
   n.x_lo[impulse + 2] = n.x_lo[impulse + 7] = 0.0;
 
   // Constant Bézier guesses: the outputs at the standing pose.
@@ -241,11 +254,9 @@ void GaitProblem<kKind>::build() {
     n.add_block(std::make_unique<LinearBlock>(range(v.u, nm), range(dyn_row, nv), std::move(a)));
   };
   // Friction pyramid, ZMP and torsion rows of one stance foot (λ rows f..f+4), all ≤ 0.
-  const double half_sole = 0.5 * (dynamics::cassie_detail::to_eigen(cassie::kFootHeel_foot_m) -
-                                  dynamics::cassie_detail::to_eigen(cassie::kFootToe_foot_m))
-                                     .norm();
+  const double half_sole = half_sole_length_m();
   auto friction = [&](const NodeVars& v, int foot_row) {
-    const int r = n.add_rows(8, -kInf, 0.0, "friction");
+    const int r = n.add_rows(8, -kInf, 0.0, "friction", 1.0 / kForceScale);
     const double mu = st.friction_mu;
     // columns: fx fy fz Mpitch Myaw
     std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
@@ -272,7 +283,8 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ds_intervals; ++k) {
     const NodeVars& v = ds_nodes[k];
     const double s = static_cast<double>(k) / st.ds_intervals;
-    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0, "ds dynamics k" + std::to_string(k));
+    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0, "ds dynamics k" + std::to_string(k), 1.0 / kForceScale);
+    for (int c = 0; c < nc_ds; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
     n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ds)}),
                    range(dyn, nv + nc_ds), 2 * nv));
@@ -313,7 +325,8 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ss_intervals; ++k) {
     const NodeVars& v = ss_nodes[k];
     const double s = static_cast<double>(k) / st.ss_intervals;
-    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0, "ss dynamics k" + std::to_string(k));
+    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0, "ss dynamics k" + std::to_string(k), 1.0 / kForceScale);
+    for (int c = 0; c < nc_ss; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
     n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ss)}),
                    range(dyn, nv + nc_ss), 2 * nv));
@@ -343,17 +356,24 @@ void GaitProblem<kKind>::build() {
   {
     const NodeVars& e = ss_nodes.back();
     const NodeVars& b = ds_nodes.front();
-    const int r = n.add_rows(nv, 0.0, 0.0, "impact");
+    const int r = n.add_rows(nv, 0.0, 0.0, "impact", 1.0 / kImpulseScale);
     n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
                    cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(impulse, nc_ds)}), range(r, nv), nv));
+    // x_ds0 = P x_ss_end, except base x: x_ds0 = x_ss_end − v_x (T_ds + T_ss), so the pelvis
+    // advances v_x (T_ds + T_ss) per step (the gauge x_ds0 = 0 stays); v_x = 0 steps in place.
+    // Lateral: P negates y, so the average lateral velocity over two (mirrored) steps is zero.
     const Relabel<kKind> P;
     const int rr = n.add_rows(nv, 0.0, 0.0, "relabel");
-    std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
+    std::vector<double> a(static_cast<size_t>(nv * (2 * nv + 2)), 0.0);
+    const int cols = 2 * nv + 2;
     for (int i = 0; i < nv; ++i) {
-      a[static_cast<size_t>(i * 2 * nv + i)] = 1.0;
-      a[static_cast<size_t>(i * 2 * nv + nv + P.source[i])] = -P.sign[i];
+      a[static_cast<size_t>(i * cols + i)] = 1.0;
+      a[static_cast<size_t>(i * cols + nv + P.source[i])] = -P.sign[i];
     }
-    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv)}), range(rr, nv), std::move(a)));
+    a[static_cast<size_t>(2 * nv)] = st.vx_mps;
+    a[static_cast<size_t>(2 * nv + 1)] = st.vx_mps;
+    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {t_ds, t_ss}}), range(rr, nv),
+                                              std::move(a)));
   }
   n.finalize();
 }
@@ -362,6 +382,9 @@ template <CassieModelKind kKind>
 void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out) const {
   constexpr int nv = kNv;
   out.model = kKind == CassieModelKind::kFull ? "full" : "simple";
+  out.settings = settings_;
+  out.vx_mps = settings_.vx_mps;
+  out.vy_mps = 0.0;
   out.nv = nv;
   out.ds_nodes = static_cast<int>(ds_nodes.size());
   out.ss_nodes = static_cast<int>(ss_nodes.size());

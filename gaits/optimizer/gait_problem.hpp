@@ -17,7 +17,7 @@
 //      the other foot is not repeated) — lift is the identity, so
 //      SS starts from the last DS state; the impact map at the end of SS; periodicity through the
 //      relabelling.
-//  C2  output dynamics ÿ + k_d ẏ + k_p y = 0 at every node, y = ẏ = 0 at the first node of each
+//  C2  output dynamics ÿ + k_d ẏ + k_p y = 0 at every node (divided by k_p: residual in m or rad), y = ẏ = 0 at the first node of each
 //      domain (gait-design-facts: FROST/cassie_opt form; the paper states y = ẏ = 0 at the nodes,
 //      which with a 6th-order Bézier and collocation over-determines α), y = y^a(q) − B_α(t/T).
 //  C3  friction pyramid |f_x|, |f_y| ≤ μ f_z, ZMP |M_pitch| ≤ ½ sole length · f_z, torsion
@@ -38,6 +38,7 @@ namespace gaits::opt {
 
 // Named bounds and their sources.
 struct GaitSettings {
+  double vx_mps = 0.0;              // commanded average forward velocity over the step (0: in place)
   int ds_intervals = 4;
   int ss_intervals = 10;
   double ss_duration_s = 0.40;      // gait-design-facts: SS 0.40 s fixed (cassie_opt, C-FROST, dairlib)
@@ -77,6 +78,7 @@ struct NodeVars {
 struct GaitSolution {
   std::string model;  // "full" or "simple"
   int nv = 0;
+  double vx_mps = 0.0, vy_mps = 0.0;  // average pelvis velocity over the step
   int ds_nodes = 0, ss_nodes = 0;
   double ds_duration_s = 0, ss_duration_s = 0;
   std::vector<double> alpha_ds, alpha_ss;  // kDsOutputs × 7, kSsOutputs × 7 (row-major)
@@ -84,6 +86,7 @@ struct GaitSolution {
   // zero for the swing foot), centre of mass p_com (3), spring deflections (4: shin L, heel L, shin R, heel R).
   std::vector<double> x, xd, u, grf, com, springs;
   std::vector<double> impact_impulse;  // 12 (DS rows)
+  GaitSettings settings;               // what it was solved with
   std::vector<double> z;               // the raw NLP vector (warm starts)
   double cost = 0;
   std::string status;

@@ -43,6 +43,16 @@ class Adapter : public Ipopt::TNLP {
     }
     return true;
   }
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override {
+    obj_scaling = 1.0;
+    use_x_scaling = true;
+    use_g_scaling = true;
+    std::copy(nlp_.var_scale.begin(), nlp_.var_scale.begin() + n, x_scaling);
+    std::copy(nlp_.row_scale.begin(), nlp_.row_scale.begin() + m, g_scaling);
+    return true;
+  }
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
     f = nlp_.objective(x);
     return true;
@@ -129,9 +139,19 @@ void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int cou
     const size_t k = static_cast<size_t>(i);
     v.push_back({std::max({0.0, nlp.g_lo[k] - g[k], g[k] - nlp.g_hi[k]}), i});
   }
+  for (int i = 0; i < nlp.num_vars; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    v.push_back({std::max({0.0, nlp.x_lo[k] - z[k], z[k] - nlp.x_hi[k]}), nlp.num_rows + i});
+  }
   std::sort(v.rbegin(), v.rend());
   for (int i = 0; i < count && i < static_cast<int>(v.size()); ++i) {
     const size_t k = static_cast<size_t>(v[static_cast<size_t>(i)].second);
+    if (k >= static_cast<size_t>(nlp.num_rows)) {
+      const size_t j = k - static_cast<size_t>(nlp.num_rows);
+      std::printf("  variable %-19zu x %+.4e  [%+.3e, %+.3e]  viol %.3e\n", j, z[j], nlp.x_lo[j], nlp.x_hi[j],
+                  v[static_cast<size_t>(i)].first);
+      continue;
+    }
     std::printf("  %-28s g %+.4e  [%+.3e, %+.3e]  viol %.3e\n", nlp.row_label[k].c_str(), g[k], nlp.g_lo[k],
                 nlp.g_hi[k], v[static_cast<size_t>(i)].first);
   }
@@ -150,6 +170,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   opt.SetIntegerValue("mumps_mem_percent", 50);
   opt.SetStringValue("hessian_approximation", o.exact_hessian ? "exact" : "limited-memory");
   opt.SetStringValue("mu_strategy", "adaptive");
+  if (o.user_scaling) opt.SetStringValue("nlp_scaling_method", "user-scaling");
   opt.SetStringValue("fixed_variable_treatment", "make_parameter");
   if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
   if (o.derivative_test) {
@@ -174,7 +195,9 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
   if (st == Ipopt::Solve_Succeeded) result.optimal = true;
   if (!result.z.empty()) result.max_violation = max_violation(nlp, result.z);
-  if (!result.z.empty() && o.print_level > 0 && !result.optimal) print_worst_rows(nlp, result.z, 15);
+  if (!result.z.empty() && o.print_level > 0 && (!result.optimal || result.max_violation > o.constr_viol_tol)) {
+    print_worst_rows(nlp, result.z, 15);
+  }
   return result;
 }
 

@@ -15,7 +15,8 @@ struct SolverOptions {
   double constr_viol_tol = 1e-6;
   int max_iter = 1000;
   int print_level = 5;  // IPOPT's per-iteration lines
-  int mumps_pivot_order = 3;
+  int mumps_pivot_order = 5;  // METIS: deterministic (SCOTCH, 3, is not run to run here)
+  bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;
   std::string output_file;  // optional IPOPT log

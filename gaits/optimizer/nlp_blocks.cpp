@@ -1,6 +1,7 @@
 #include "gaits/optimizer/nlp_blocks.hpp"
 
 #include <chrono>
+#include <random>
 
 namespace gaits::opt {
 
@@ -44,11 +45,28 @@ void BlockNlp::finalize() {
   }
   block_jac_index_.clear();
   block_hess_index_.clear();
+  std::mt19937_64 rng(20190516);  // fixed seed: the structure (and so IPOPT's run) is deterministic
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> z, f, J;
   for (const auto& b : blocks) {
     const int n = static_cast<int>(b->vars.size()), m = static_cast<int>(b->rows.size());
-    std::vector<int> ji(static_cast<size_t>(m * n));
+    std::vector<char> used(static_cast<size_t>(m * n), 0);
+    z.resize(static_cast<size_t>(n));
+    f.resize(static_cast<size_t>(m));
+    J.resize(static_cast<size_t>(m * n));
+    for (int probe = 0; probe < kSparsityProbes; ++probe) {
+      for (int i = 0; i < n; ++i) {
+        const double v = x0[static_cast<size_t>(b->vars[i])];
+        z[static_cast<size_t>(i)] = v + 0.05 * (1.0 + std::fabs(v)) * unit(rng);
+      }
+      b->evaluate(z.data(), f.data(), J.data());
+      for (int e = 0; e < m * n; ++e) used[static_cast<size_t>(e)] |= J[static_cast<size_t>(e)] != 0.0;
+    }
+    std::vector<int> ji(static_cast<size_t>(m * n), -1);
     for (int r = 0; r < m; ++r) {
-      for (int c = 0; c < n; ++c) ji[r * n + c] = jac_slot(b->rows[r], b->vars[c]);
+      for (int c = 0; c < n; ++c) {
+        if (used[static_cast<size_t>(r * n + c)]) ji[static_cast<size_t>(r * n + c)] = jac_slot(b->rows[r], b->vars[c]);
+      }
     }
     block_jac_index_.push_back(std::move(ji));
     const int nl = b->n_nonlinear;
@@ -56,7 +74,11 @@ void BlockNlp::finalize() {
     for (int j = 0; j < nl; ++j) {
       for (int a = 0; a < n; ++a) {
         if (a < nl && a < j) continue;  // pair (a, j) with a < j handled as (j, a)
-        hi[a * nl + j] = hess_slot(b->vars[a], b->vars[j]);
+        bool coupled = false;
+        for (int r = 0; r < m && !coupled; ++r) {
+          coupled = used[static_cast<size_t>(r * n + a)] && used[static_cast<size_t>(r * n + j)];
+        }
+        if (coupled) hi[static_cast<size_t>(a * nl + j)] = hess_slot(b->vars[a], b->vars[j]);
       }
     }
     block_hess_index_.push_back(std::move(hi));
@@ -100,7 +122,9 @@ void BlockNlp::jacobian_values(const double* x, double* values) const {
     for (size_t i = 0; i < n; ++i) z[i] = x[b.vars[i]];
     b.evaluate(z.data(), f.data(), J.data());
     const std::vector<int>& idx = block_jac_index_[k];
-    for (size_t e = 0; e < m * n; ++e) values[idx[e]] += J[e];
+    for (size_t e = 0; e < m * n; ++e) {
+      if (idx[e] >= 0) values[idx[e]] += J[e];
+    }
   }
 }
 

@@ -8,6 +8,15 @@
 // exact first derivative costs ⌈N/C⌉ evaluations in AD. The Jacobian structure of the NLP is the
 // union of the blocks' dense (row, variable) pairs, de-duplicated.
 //
+// Sparsity: a block's dense Jacobian is mostly structurally zero (a left-leg row of the equations
+// of motion does not see the right leg's accelerations, a contact row sees one leg). finalize()
+// probes every block's Jacobian at kSparsityProbes random points near x0 and keeps the entries
+// that are non-zero at any of them; forward-mode AD returns exact zeros for entries that do not
+// depend on a variable, and an analytic entry that vanishes at several random points is zero
+// everywhere (with probability one). The Hessian of block b can only be non-zero at (a, j) if some
+// row uses both z_a and z_j, so its structure follows from the Jacobian's. Fewer non-zeros make
+// the KKT factorisation cheaper (less fill), not only the scatter.
+//
 // Exact Hessian of the Lagrangian: for block b with multipliers μ_b, H_b = ∇²(μ_bᵀ f_b). Each block
 // lists its variables with the NONLINEAR ones first (n_nonlinear of them); the remaining ones enter
 // affinely once the nonlinear ones are fixed (e.g. q̈, u, λ in the equations of motion), so every
@@ -29,6 +38,7 @@
 namespace gaits::opt {
 
 constexpr double kHessianStep = 1e-5;
+constexpr int kSparsityProbes = 3;
 
 class Block {
  public:
@@ -116,22 +126,27 @@ class BlockNlp {
   std::vector<double> x_lo, x_hi, x0;
   std::vector<double> g_lo, g_hi;
   std::vector<double> objective_weight;  // per variable, objective = ½ Σ w z²
+  // IPOPT user scaling (x̃ = s_x x, g̃ = s_g g): 1 / the typical magnitude of a variable or row, so
+  // that forces [N], torques [N·m] and accelerations enter the KKT system with comparable size.
+  std::vector<double> var_scale, row_scale;
   std::vector<std::unique_ptr<Block>> blocks;
 
-  int add_vars(int n, double lo, double hi, double init) {
+  int add_vars(int n, double lo, double hi, double init, double scale = 1.0) {
     const int first = num_vars;
     num_vars += n;
     x_lo.resize(num_vars, lo);
     x_hi.resize(num_vars, hi);
     x0.resize(num_vars, init);
     objective_weight.resize(num_vars, 0.0);
+    var_scale.resize(num_vars, scale);
     return first;
   }
-  int add_rows(int n, double lo, double hi, const std::string& label = "") {
+  int add_rows(int n, double lo, double hi, const std::string& label = "", double scale = 1.0) {
     const int first = num_rows;
     num_rows += n;
     g_lo.resize(num_rows, lo);
     g_hi.resize(num_rows, hi);
+    row_scale.resize(num_rows, scale);
     for (int i = 0; i < n; ++i) row_label.push_back(label + "[" + std::to_string(i) + "]");
     return first;
   }
@@ -157,8 +172,8 @@ class BlockNlp {
   mutable long eval_calls = 0;
 
  private:
-  std::vector<std::vector<int>> block_jac_index_;   // per block, M × N
-  std::vector<std::vector<int>> block_hess_index_;  // per block, N × n_nonlinear (−1: upper/dup)
+  std::vector<std::vector<int>> block_jac_index_;   // per block, M × N (−1: structurally zero)
+  std::vector<std::vector<int>> block_hess_index_;  // per block, N × n_nonlinear (−1: zero/upper/dup)
 };
 
 }  // namespace gaits::opt

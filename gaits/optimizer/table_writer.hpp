@@ -1,11 +1,12 @@
 #pragma once
-// Writes a solved gait as firmware-grade generated C++ (constexpr arrays; gaits/gait_table.hpp).
+// Writes a solved gait as firmware-grade generated C++: one `const GaitTable` (gaits/gait_table.hpp)
+// named `symbol`, declared in gaits/gait_tables.hpp.
 #include <string>
 
 #include "gaits/optimizer/gait_problem.hpp"
 
 namespace gaits::opt {
 
-bool write_gait_table(const GaitSolution& s, const std::string& path);
+bool write_gait_table(const GaitSolution& s, const std::string& symbol, const std::string& path);
 
 }  // namespace gaits::opt

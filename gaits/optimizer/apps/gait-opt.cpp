@@ -1,6 +1,8 @@
 // gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
-//   build/host/gait-opt --model simple|full [--lbfgs] [--quiet] [--table gaits/gait_stepping_simple.cpp]
+//   build/host/gait-opt --model simple|full [--vx V] [--lbfgs] [--table gaits/gait_table_stepping_simple.cpp
+//                       --symbol kGaitSteppingSimple]
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -9,13 +11,15 @@
 
 int main(int argc, char** argv) {
   using namespace gaits::opt;
-  std::string model = "simple", table;
+  std::string model = "simple", table, symbol = "kGait";
   SolverOptions options;
   GaitSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--model" && i + 1 < argc) model = argv[++i];
     else if (a == "--table" && i + 1 < argc) table = argv[++i];
+    else if (a == "--symbol" && i + 1 < argc) symbol = argv[++i];
+    else if (a == "--vx" && i + 1 < argc) settings.vx_mps = std::atof(argv[++i]);
     else if (a == "--lbfgs") options.exact_hessian = false;
     else if (a == "--quiet") options.print_level = 0;
     else if (a == "--check") {
@@ -26,7 +30,8 @@ int main(int argc, char** argv) {
     else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--lbfgs] [--quiet] [--table FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--lbfgs] [--quiet] [--check] [--max-iter N]\n"
+                   "          [--ds N] [--ss N] [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }
   }
@@ -41,7 +46,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "not optimal; table not written\n");
       return 1;
     }
-    if (!write_gait_table(s, table)) {
+    if (!write_gait_table(s, symbol, table)) {
       std::fprintf(stderr, "cannot write %s\n", table.c_str());
       return 1;
     }

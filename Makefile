@@ -241,16 +241,31 @@ target-run: $(TARGET_ELF)
 # ---------------------------------------------------------------------------------------------
 .PHONY: test test-build
 test-build: $(host_TEST_BINS) $(asan_TEST_BINS)
-test: test-build
-	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS)
+test: test-build $(BUILD)/host/gait-opt
+	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS) tools/gait_selftest.sh
 
 .PHONY: fuzz
 fuzz: | deps
 	tools/fuzz.sh 60
 
-.PHONY: bench
+.PHONY: bench bench-gaits gaits gait-selftest
 bench: host
 	@tools/bench.sh
+
+# Table 1 of the paper side by side: both models solved from a cold start (build/bench/gaits.txt).
+bench-gaits: $(BUILD)/host/gait-bench
+	@mkdir -p $(BUILD)/bench
+	$(BUILD)/host/gait-bench --out $(BUILD)/bench/gaits.txt
+
+# Regenerates the baked gaits (gaits/gait_table_*.cpp, gaits/gait_library_table.cpp) with the
+# optimizer and checks them; a normal build uses the checked-in tables and needs no IPOPT.
+gaits: $(BUILD)/host/gait-opt $(BUILD)/host/gait-library $(BUILD)/host/gait-check
+	tools/make_gaits.sh
+
+# The optimizer's own checks (also run by `make test`): IPOPT's derivative checker on a small
+# instance of both models, and two solves of the simple model that must agree bit for bit.
+gait-selftest: $(BUILD)/host/gait-opt
+	@tools/gait_selftest.sh
 
 .PHONY: sim video
 # Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo):

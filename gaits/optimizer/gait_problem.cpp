@@ -433,9 +433,47 @@ void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out
   for (const NodeVars& v : ss_nodes) node(v, false);
 }
 
+// Same model and size: the solution's NLP vector as is. A simple-model solution seeding the full
+// model: both NLPs lay out their variables in the same order (per node x, ẋ, ẍ, u, λ; then α_ds,
+// α_ss, T_ds, T_ss, impulse) and their domains have the same constraint rows, so everything maps one
+// to one except the coordinates, where the simple model's joints go to their full-model joints
+// (cassie::kSimpleToFull) and the springs (shin, heel) start undeflected. The loop multipliers mean
+// different rods (Γ_s vs Γ_f) but have the same size and sign.
 template <CassieModelKind kKind>
 void GaitProblem<kKind>::warm_start(const GaitSolution& s) {
-  if (s.z.size() == nlp_.x0.size()) nlp_.x0 = s.z;
+  if (s.z.size() == nlp_.x0.size() && s.nv == kNv) {
+    nlp_.x0 = s.z;
+    return;
+  }
+  if constexpr (kKind == CassieModelKind::kFull) {
+    constexpr int nvs = CassieModelTraits<CassieModelKind::kSimple>::kNv;
+    constexpr int js = CassieModelTraits<CassieModelKind::kSimple>::kJointsPerLeg;
+    if (s.model != "simple" || s.nv != nvs || s.ds_nodes != static_cast<int>(ds_nodes.size()) ||
+        s.ss_nodes != static_cast<int>(ss_nodes.size())) {
+      return;
+    }
+    size_t src = 0;
+    auto node = [&](const NodeVars& v) {
+      for (int layer = 0; layer < 3; ++layer) {
+        const int dst = v.x + layer * kNv;
+        for (int i = 0; i < kNv; ++i) nlp_.x0[static_cast<size_t>(dst + i)] = 0.0;
+        for (int i = 0; i < 6; ++i) nlp_.x0[static_cast<size_t>(dst + i)] = s.z[src + static_cast<size_t>(i)];
+        for (int side = 0; side < 2; ++side) {
+          for (int j = 0; j < js; ++j) {
+            nlp_.x0[static_cast<size_t>(dst + GM::leg_index(side, cassie::kSimpleToFull[j]))] =
+                s.z[src + static_cast<size_t>(6 + side * js + j)];
+          }
+        }
+        src += nvs;
+      }
+      for (int i = 0; i < dynamics::kCassieNumMotors + v.num_lambda; ++i) {
+        nlp_.x0[static_cast<size_t>(v.u + i)] = s.z[src++];
+      }
+    };
+    for (const NodeVars& v : ds_nodes) node(v);
+    for (const NodeVars& v : ss_nodes) node(v);
+    for (size_t i = static_cast<size_t>(alpha_ds); i < nlp_.x0.size(); ++i) nlp_.x0[i] = s.z[src++];
+  }
 }
 
 template class GaitProblem<CassieModelKind::kFull>;

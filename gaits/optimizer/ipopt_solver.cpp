@@ -125,8 +125,9 @@ double max_violation(const BlockNlp& nlp, const std::vector<double>& z) {
                       g[static_cast<size_t>(i)] - nlp.g_hi[static_cast<size_t>(i)]});
   }
   for (int i = 0; i < nlp.num_vars; ++i) {
-    worst = std::max({worst, nlp.x_lo[static_cast<size_t>(i)] - z[static_cast<size_t>(i)],
-                      z[static_cast<size_t>(i)] - nlp.x_hi[static_cast<size_t>(i)]});
+    const size_t k = static_cast<size_t>(i);
+    worst = std::max({worst, (nlp.x_lo[k] - z[k]) / std::max(1.0, std::fabs(nlp.x_lo[k])),
+                      (z[k] - nlp.x_hi[k]) / std::max(1.0, std::fabs(nlp.x_hi[k]))});
   }
   return worst;
 }
@@ -141,7 +142,9 @@ void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int cou
   }
   for (int i = 0; i < nlp.num_vars; ++i) {
     const size_t k = static_cast<size_t>(i);
-    v.push_back({std::max({0.0, nlp.x_lo[k] - z[k], z[k] - nlp.x_hi[k]}), nlp.num_rows + i});
+    v.push_back({std::max({0.0, (nlp.x_lo[k] - z[k]) / std::max(1.0, std::fabs(nlp.x_lo[k])),
+                           (z[k] - nlp.x_hi[k]) / std::max(1.0, std::fabs(nlp.x_hi[k]))}),
+                 nlp.num_rows + i});
   }
   std::sort(v.rbegin(), v.rend());
   for (int i = 0; i < count && i < static_cast<int>(v.size()); ++i) {
@@ -169,9 +172,15 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   opt.SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
   opt.SetIntegerValue("mumps_mem_percent", 50);
   opt.SetStringValue("hessian_approximation", o.exact_hessian ? "exact" : "limited-memory");
+  opt.SetIntegerValue("limited_memory_max_history", o.lbfgs_history);
   opt.SetStringValue("mu_strategy", "adaptive");
   if (o.user_scaling) opt.SetStringValue("nlp_scaling_method", "user-scaling");
   opt.SetStringValue("fixed_variable_treatment", "make_parameter");
+  // IPOPT relaxes every bound by bound_relax_factor (1e-8) × max(1, |bound|) and by default projects
+  // the final x back onto the original bounds, which moves a torque at its 195 N·m limit by up to
+  // 2e-6 N·m and so breaks the equations of motion by as much. Return IPOPT's own iterate instead:
+  // rows hold to the tolerance, bounds to 1e-8 relative (max_violation measures exactly this).
+  opt.SetStringValue("honor_original_bounds", "no");
   if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
   if (o.derivative_test) {
     opt.SetStringValue("derivative_test", o.exact_hessian ? "second-order" : "first-order");

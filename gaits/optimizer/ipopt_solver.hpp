@@ -1,7 +1,8 @@
 #pragma once
-// IPOPT on a BlockNlp (host-only). Settings follow gait-design-facts "Measured on this kind of
-// machine": MUMPS with pivot order 3 (SCOTCH; 4 = PORD is equally fast, the default is ≈ 15×
-// slower), mumps_mem_percent 50, exact Hessian (17 vs 211 iterations against L-BFGS there).
+// IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with METIS
+// ordering (5; SCOTCH, 3, is as fast but not deterministic run to run here, PORD, 4, slower; the
+// default ordering is ≈ 15× slower per gait-design-facts), mumps_mem_percent 50, user scaling,
+// L-BFGS Hessian with 20 pairs.
 #include <string>
 #include <vector>
 
@@ -10,7 +11,10 @@
 namespace gaits::opt {
 
 struct SolverOptions {
-  bool exact_hessian = true;
+  // L-BFGS: measured faster for the same optimum on this NLP (the FD-of-AD exact Hessian costs
+  // ≈ 0.9 s per iteration and needs heavy inertia regularisation; docs/gaits.md).
+  bool exact_hessian = false;
+  int lbfgs_history = 20;  // IPOPT's default 6: 394 → 357 iterations on the full model
   double tol = 1e-6;
   double constr_viol_tol = 1e-6;
   int max_iter = 1000;
@@ -28,7 +32,7 @@ struct SolveResult {
   bool optimal = false;
   int iterations = 0;
   double objective = 0;
-  double max_violation = 0;   // max over rows of the bound violation, and of variable bounds
+  double max_violation = 0;   // max_violation() at the solution
   double total_seconds = 0;   // wall time of OptimizeTNLP
   double eval_seconds = 0;    // inside our function evaluations
   double ipopt_seconds = 0;   // total − eval
@@ -37,7 +41,9 @@ struct SolveResult {
 
 SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& options);
 
-// Max bound violation of the rows and variables at z.
+// Max violation at z: of the row bounds (absolute, in the row's unit) and of the variable bounds
+// relative to max(1, |bound|) (IPOPT's own bound relaxation is relative).
+
 double max_violation(const BlockNlp& nlp, const std::vector<double>& z);
 
 // Prints the `count` most violated rows (label, value, bounds) to stdout.

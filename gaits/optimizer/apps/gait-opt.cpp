@@ -1,6 +1,8 @@
 // gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
-//   build/host/gait-opt --model simple|full [--vx V] [--lbfgs] [--table gaits/gait_table_stepping_simple.cpp
-//                       --symbol kGaitSteppingSimple]
+//   build/host/gait-opt --model simple|full [--vx V] [--exact-hessian] [--seed-simple]
+//                       [--table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple]
+// --check runs IPOPT's derivative checker at the initial point (first order; second order too with
+// --exact-hessian) and no iterations.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +14,7 @@
 int main(int argc, char** argv) {
   using namespace gaits::opt;
   std::string model = "simple", table, symbol = "kGait";
+  bool seed_simple = false;
   SolverOptions options;
   GaitSettings settings;
   for (int i = 1; i < argc; ++i) {
@@ -20,7 +23,8 @@ int main(int argc, char** argv) {
     else if (a == "--table" && i + 1 < argc) table = argv[++i];
     else if (a == "--symbol" && i + 1 < argc) symbol = argv[++i];
     else if (a == "--vx" && i + 1 < argc) settings.vx_mps = std::atof(argv[++i]);
-    else if (a == "--lbfgs") options.exact_hessian = false;
+    else if (a == "--exact-hessian") options.exact_hessian = true;
+    else if (a == "--seed-simple") seed_simple = true;
     else if (a == "--quiet") options.print_level = 0;
     else if (a == "--check") {
       options.derivative_test = true;
@@ -30,17 +34,29 @@ int main(int argc, char** argv) {
     else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--lbfgs] [--quiet] [--check] [--max-iter N]\n"
-                   "          [--ds N] [--ss N] [--table FILE --symbol NAME]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--exact-hessian] [--seed-simple] [--quiet]\n"
+                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }
   }
   const CassieModelKind kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
-  const GaitSolution s = solve_gait(kind, settings, options);
-  std::printf("%s model: %s, %d iterations, cost %.6g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
-              "total %.3f s, T_ds %.4f s\n",
+  GaitSolution seed;
+  if (seed_simple && kind == CassieModelKind::kFull) {
+    seed = solve_gait(CassieModelKind::kSimple, settings, options);
+    std::printf("seed: simple model %s, %d iterations, total %.3f s\n", seed.status.c_str(), seed.iterations,
+                seed.total_seconds);
+  }
+  const GaitSolution s = solve_gait(kind, settings, options, seed.z.empty() ? nullptr : &seed);
+  // FNV-1a of the solution's bytes: two runs agree bit for bit iff their fingerprints agree.
+  unsigned long long fingerprint = 1469598103934665603ull;
+  for (const double v : s.z) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(&v);
+    for (size_t k = 0; k < sizeof v; ++k) fingerprint = (fingerprint ^ b[k]) * 1099511628211ull;
+  }
+  std::printf("%s model: %s, %d iterations, cost %.9g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
+              "total %.3f s, T_ds %.4f s, solution %016llx\n",
               model.c_str(), s.status.c_str(), s.iterations, s.cost, s.max_violation, s.ipopt_seconds,
-              s.eval_seconds, s.total_seconds, s.ds_duration_s);
+              s.eval_seconds, s.total_seconds, s.ds_duration_s, fingerprint);
   if (!table.empty()) {
     if (!s.optimal) {
       std::fprintf(stderr, "not optimal; table not written\n");

@@ -1,0 +1,75 @@
+// gait-bench: the paper's Table 1, side by side. Solves the stepping-in-place gait of the simple
+// and the full model from a cold start (the standing guess), then the full model seeded by the
+// simple solution (the seeding is counted in its time), and prints iterations, seconds inside
+// IPOPT, seconds in our function evaluations and the total wall time next to FROST's figures
+// (i7-6820HQ). One process, one thread: the figures are single-core.
+//   build/host/gait-bench [--out build/bench/gaits.txt]
+#include <cstdio>
+#include <string>
+
+#include "gaits/optimizer/gait_solve.hpp"
+
+namespace {
+
+struct PaperRow {
+  const char* model;
+  int iterations;
+  double ipopt_s, eval_s;
+};
+constexpr PaperRow kPaper[] = {{"simple", 275, 20.0, 78.0}, {"full", 773, 153.0, 755.0}};
+
+std::string row(const char* label, const PaperRow& paper, const gaits::opt::GaitSolution& s, double total_s,
+                int iterations) {
+  char buf[512];
+  const double paper_total = paper.ipopt_s + paper.eval_s;
+  std::snprintf(buf, sizeof buf, "%-22s %5d %7.1f %7.1f %7.1f | %5d %7.2f %7.2f %7.2f | %6.0fx  %s, violation %.2g, cost %.6g",
+                label, paper.iterations, paper.ipopt_s, paper.eval_s, paper_total, iterations, s.ipopt_seconds,
+                s.eval_seconds, total_s, paper_total / total_s, s.status.c_str(), s.max_violation, s.cost);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gaits::opt;
+  std::string out = "build/bench/gaits.txt";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: %s [--out FILE]\n", argv[0]);
+      return 2;
+    }
+  }
+  SolverOptions options;
+  options.print_level = 0;
+  GaitSettings settings;
+  const GaitSolution simple = solve_gait(CassieModelKind::kSimple, settings, options);
+  const GaitSolution full = solve_gait(CassieModelKind::kFull, settings, options);
+  const GaitSolution seeded = solve_gait(CassieModelKind::kFull, settings, options, &simple);
+
+  std::string report;
+  report += "# make bench-gaits: Table 1 of the paper (FROST + IPOPT/ma57, i7-6820HQ) next to this optimizer\n";
+  report += "# (IPOPT/MUMPS, " + std::string(options.exact_hessian ? "exact" : "L-BFGS") +
+            " Hessian, one core of this machine). Seconds are wall time; 'eval' is inside our functions.\n";
+  report += "#                        --------- paper ---------- | ----------- ours ----------- | speed-up\n";
+  report += "# model                  iter   IPOPT    eval   total |  iter   IPOPT    eval   total |\n";
+  report += row("simple (cold)", kPaper[0], simple, simple.total_seconds, simple.iterations) + "\n";
+  report += row("full (cold)", kPaper[1], full, full.total_seconds, full.iterations) + "\n";
+  GaitSolution both = seeded;
+  both.ipopt_seconds += simple.ipopt_seconds;
+  both.eval_seconds += simple.eval_seconds;
+  report += row("full (seeded by simple)", kPaper[1], both, simple.total_seconds + seeded.total_seconds,
+                simple.iterations + seeded.iterations) + "\n";
+  report += "# goals (issue 6): simple <= 1 s, full <= 10 s total\n";
+  std::fputs(report.c_str(), stdout);
+  if (std::FILE* f = std::fopen(out.c_str(), "w")) {
+    std::fputs(report.c_str(), f);
+    std::fclose(f);
+  } else {
+    std::fprintf(stderr, "cannot write %s\n", out.c_str());
+    return 1;
+  }
+  return simple.optimal && full.optimal && seeded.optimal ? 0 : 1;
+}

@@ -1,0 +1,25 @@
+#pragma once
+// Writes solved gaits as the firmware's gait library (gaits/gait_library.hpp): generated C++ with
+// one `const GaitLibraryEntry kGaitLibraryEntries[]` (durations and Bézier coefficients only) and
+// `const GaitLibrary kGaitLibrary` (host-only).
+#include <string>
+#include <vector>
+
+#include "gaits/optimizer/gait_problem.hpp"
+
+namespace gaits::opt {
+
+// How one entry of the library was obtained (for the generated file's header comment).
+struct LibraryEntryReport {
+  double vx_mps = 0;
+  std::string route;  // e.g. "cold", "warm from 0.2", "via 0.5 then warm", "max_iter 3000"
+  double seconds = 0; // wall time of every solve spent on this entry
+};
+
+// `solutions` sorted by strictly increasing vx_mps, all of one model, all optimal; `reports` one
+// per solution in the same order. Returns false (and writes nothing) if these do not hold or the
+// file cannot be written. `command` is the command line that produced the file.
+bool write_gait_library(const std::vector<GaitSolution>& solutions, const std::vector<LibraryEntryReport>& reports,
+                        const std::string& command, const std::string& path);
+
+}  // namespace gaits::opt

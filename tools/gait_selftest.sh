@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The gait optimizer's self-tests, in the test runner's protocol (last line "TEST-COUNTS p f"):
+#  1. IPOPT's derivative checker (first order: our AD Jacobian against IPOPT's finite differences)
+#     on a small instance of each model (DS 2, SS 3 intervals), at the initial point;
+#  2. determinism: the simple model's stepping gait solved twice, fingerprints of the solution
+#     vectors (FNV-1a of the doubles' bytes) must be identical and the status optimal.
+set -uo pipefail
+opt=$(realpath "${1:-build/host/gait-opt}")
+passed=0
+failed=0
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"  # IPOPT reads ./ipopt.opt if present: run where there is none
+
+check() {  # name, condition (0 = pass)
+  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "PASS $1"; else failed=$((failed + 1)); echo "FAIL $1"; fi
+}
+
+for model in simple full; do
+  "$opt" --model "$model" --check --ds 2 --ss 3 > "check_$model.log" 2>&1
+  grep -q "No errors detected by derivative checker" "check_$model.log"
+  ok=$?
+  [ $ok -eq 0 ] || grep -E "^\*|error" "check_$model.log" | head -n 20
+  check "derivative checker, $model model (DS 2, SS 3)" $ok
+done
+
+for run in 1 2; do
+  "$opt" --model simple --quiet > "solve_$run.log" 2>&1
+  tail -n 1 "solve_$run.log"
+done
+f1=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_1.log)
+f2=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_2.log)
+[ -n "$f1" ] && [ "$f1" = "$f2" ]
+check "simple model solves to optimal, bit-identical twice ($f1 / $f2)" $?
+echo "TEST-COUNTS $passed $failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `make gaits`: regenerates the baked gait tables with the optimizer (host-only, IPOPT), then
+# rebuilds and runs the independent checker against the new tables. A solve that does not reach
+# IPOPT's optimal status writes nothing (gait-opt / gait-library exit non-zero), so the checked-in
+# tables are only ever replaced by optimal ones. Review `git diff gaits/` before committing.
+set -euo pipefail
+bin=build/host
+"$bin/gait-opt" --model simple --quiet --table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple
+"$bin/gait-opt" --model full --quiet --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
+"$bin/gait-library" --out gaits/gait_library_table.cpp
+make --no-print-directory -s "$bin/gait-check"
+"$bin/gait-check"

@@ -7,6 +7,7 @@
 #include "firmware/firmware_config.hpp"
 #include "firmware/sensor_validation.hpp"
 #include "firmware/text_format.hpp"
+#include "gaits/gait_tables.hpp"
 #include "hal/hal.hpp"
 
 #if defined(EIGEN_RUNTIME_NO_MALLOC)
@@ -190,6 +191,17 @@ void firmware_report() {
   }
   line.text("\n");
   hal::console_write(line.c_str());
+  // The baked gaits the walking controller will track (gaits/gait_tables.hpp): linked into every
+  // image, so the target's size and heap checks include them.
+  const gaits::GaitTable* const baked[] = {&gaits::kGaitSteppingFull, &gaits::kGaitSteppingSimple};
+  for (const gaits::GaitTable* g : baked) {
+    line.clear();
+    line.text("gait ").text(g->name).text(": ").text(g->model == gaits::GaitModel::kFull ? "full" : "simple")
+        .text(" model, DS ").fixed(g->ds_duration_s, 3).text(" s + SS ").fixed(g->ss_duration_s, 3).text(" s, ")
+        .uint(static_cast<uint32_t>(g->num_ds_nodes + g->num_ss_nodes)).text(" nodes, ").text(g->solver_status)
+        .text(" after ").uint(static_cast<uint32_t>(g->iterations)).text(" iterations\n");
+    hal::console_write(line.c_str());
+  }
 }
 
 }  // namespace fw

@@ -1,0 +1,830 @@
+// Independent checker of a baked gait: see gait_checker.hpp for what is integrated and checked.
+#include "host_sim/gait_check/gait_checker.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "algorithms/cassie/cassie_parameters.hpp"
+#include "algorithms/dynamics/cassie_constraints.hpp"
+#include "algorithms/dynamics/cassie_dynamics.hpp"
+#include "algorithms/dynamics/cassie_models.hpp"
+#include "algorithms/dynamics/inverse_dynamics.hpp"
+#include "algorithms/dynamics/mass_matrix.hpp"
+#include "algorithms/dynamics/tree_kinematics.hpp"
+
+namespace host_sim {
+
+const char* to_string(GaitCheckStatus status) {
+  switch (status) {
+    case GaitCheckStatus::kOk: return "ok";
+    case GaitCheckStatus::kBadTable: return "bad table";
+    case GaitCheckStatus::kModelFailed: return "model failed";
+    case GaitCheckStatus::kDynamicsFailed: return "dynamics failed";
+    case GaitCheckStatus::kOutputsSingular: return "outputs singular";
+  }
+  return "?";
+}
+
+const GaitCheckItem* GaitCheckReport::find(const std::string& name) const {
+  for (const GaitCheckItem& it : items) {
+    if (it.name == name) return &it;
+  }
+  return nullptr;
+}
+
+// R = Rz(ψ) Ry(θ) Rx(φ) is the product of three half-angle quaternions qz ⊗ qy ⊗ qx.
+void euler_zyx_to_quaternion(double roll, double pitch, double yaw, double quat_wxyz[4]) {
+  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  const double cy = std::cos(0.5 * yaw), sy = std::sin(0.5 * yaw);
+  quat_wxyz[0] = cy * cp * cr + sy * sp * sr;
+  quat_wxyz[1] = cy * cp * sr - sy * sp * cr;
+  quat_wxyz[2] = cy * sp * cr + sy * cp * sr;
+  quat_wxyz[3] = sy * cp * cr - cy * sp * sr;
+}
+
+// From the rotation matrix of the quaternion: R20 = −sin θ, R21/R22 = tan φ, R10/R00 = tan ψ.
+void quaternion_to_euler_zyx(const double quat_wxyz[4], double rpy[3]) {
+  const double w = quat_wxyz[0], x = quat_wxyz[1], y = quat_wxyz[2], z = quat_wxyz[3];
+  const double n2 = w * w + x * x + y * y + z * z;
+  const double s = n2 > 0.0 ? 2.0 / n2 : 0.0;
+  const double r00 = 1.0 - s * (y * y + z * z), r10 = s * (x * y + w * z), r20 = s * (x * z - w * y);
+  const double r21 = s * (y * z + w * x), r22 = 1.0 - s * (x * x + y * y);
+  rpy[0] = std::atan2(r21, r22);
+  rpy[1] = std::asin(std::clamp(-r20, -1.0, 1.0));
+  rpy[2] = std::atan2(r10, r00);
+}
+
+void relabel_coordinates(const double* in, double* out, int nv) {
+  const int joints = (nv - 6) / 2;
+  for (int i = 0; i < 6; ++i) out[i] = (i == 1 || i == 3 || i == 5) ? -in[i] : in[i];
+  for (int s = 0; s < 2; ++s) {
+    for (int j = 0; j < joints; ++j) {
+      const double src = in[6 + (1 - s) * joints + j];
+      out[6 + s * joints + j] = (j == 0 || j == 1) ? -src : src;  // hip roll, hip yaw
+    }
+  }
+}
+
+namespace {
+
+using dynamics::CassieDomain;
+using dynamics::CassieModelKind;
+
+constexpr double kAverageComOffsetZ_m = -0.125;  // p̄_com = p_WB + R_WB [0, 0, −0.125]ᵀ (table prose)
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMotors = dynamics::kCassieNumMotors;
+constexpr int kStanceToeMotor = 4;  // left foot motor, unpowered in SS (table bound u[4] = 0)
+
+const char* const kJointNames[cassie::kNumLegJoints] = {"hip roll", "hip yaw",  "hip pitch",   "knee",
+                                                         "shin",     "tarsus",   "heel spring", "foot"};
+const char* const kDsOutputNames[gaits::kDsOutputs] = {"com-stance x", "com-stance y", "com-stance z",
+                                                        "stance hip yaw", "pelvis roll", "pelvis pitch"};
+const char* const kSsOutputNames[gaits::kSsOutputs] = {
+    "com-stance x", "com-stance y", "com-stance z", "stance hip yaw", "com-swing x",
+    "com-swing y",  "com-swing z",  "swing hip yaw", "swing sole pitch"};
+const char* side_name(int s) { return s == 0 ? "left " : "right "; }
+
+double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+// The worst value of one checked quantity over the step.
+struct Worst {
+  bool upper = true;
+  double value = 0.0;
+  double t_s = -1.0;
+  std::string where;
+  bool seen = false;
+  explicit Worst(bool is_upper) : upper(is_upper) {}
+  // `where_a` + `where_b` names the place; only copied when the worst value changes.
+  void update(double v, double t, const char* where_a, const char* where_b) {
+    if (!seen || (upper ? v > value : v < value)) {
+      seen = true;
+      value = v;
+      t_s = t;
+      where.assign(where_a);
+      where.append(where_b);
+    }
+  }
+};
+
+template <CassieModelKind kKind>
+struct Checker {
+  using Traits = dynamics::CassieModelTraits<kKind>;
+  static constexpr int kNq = Traits::kNq;
+  static constexpr int kNv = Traits::kNv;
+  static constexpr int kJ = Traits::kJointsPerLeg;
+  static constexpr int kB = Traits::kBodies;
+  static constexpr bool kFull = kKind == CassieModelKind::kFull;
+  static constexpr int kNcDs = dynamics::cassie_domain_rows(CassieDomain::kDoubleSupport);
+  using VecQ = Eigen::Matrix<double, kNq, 1>;
+  using VecV = Eigen::Matrix<double, kNv, 1>;
+  using MatVV = Eigen::Matrix<double, kNv, kNv>;
+  using VecU = Eigen::Matrix<double, kMotors, 1>;
+
+  // One domain: its outputs, Bézier coefficients and duration.
+  struct Domain {
+    bool single_support;
+    int num_outputs;
+    const double (*alpha)[gaits::kBezierCoefficients];
+    double duration_s;
+    double t0_s;  // start time since DS start
+  };
+
+  // Everything the controller computes at one instant.
+  template <int kNc>
+  struct Sample {
+    VecV vdot;
+    VecU u;
+    Eigen::Matrix<double, kNc, 1> lambda;
+    double y[gaits::kSsOutputs];
+    double y_des[gaits::kSsOutputs];
+  };
+
+  const gaits::GaitTable& table;
+  const GaitCheckConfig& config;
+  dynamics::CassieModel<kKind> model;
+  dynamics::CassieConstraintGeometry geometry;
+  cassie::SpringConfig springs = cassie::kSpringsMujoco;
+  Eigen::Matrix<double, kNv, kMotors> B;
+  double gamma_target[kNcDs];  // Γ* of the DS rows (sole poses at node 0, loops 0)
+  double joint_lo[kNv], joint_hi[kNv];
+  bool joint_limited[kNv];
+  int full_joint[kJ];
+
+  // Workspace (no allocation per step).
+  dynamics::TreeKinematics<double, kB> kin, kin0;
+  dynamics::CrbaWorkspace<double, kB> crba;
+  dynamics::RneaWorkspace<double, kB> rnea;
+  MatVV D;
+  VecV h, r0, minv_r0;
+  Eigen::LLT<MatVV> llt_D;
+  Eigen::Matrix<double, kNv, kMotors> minv_B, A;
+  VecV a0;
+  dynamics::CassieDynamicsWorkspace<double, kKind, CassieDomain::kDoubleSupport> impact_ws;
+
+  Checker(const gaits::GaitTable& t, const GaitCheckConfig& c) : table(t), config(c) {}
+
+  static constexpr int v_index(int side, int joint) { return 6 + side * kJ + joint; }
+
+  bool init() {
+    dynamics::ModelStatus s;
+    if constexpr (kFull) {
+      s = dynamics::make_cassie_full_model(model);
+    } else {
+      s = dynamics::make_cassie_simple_model(model);
+    }
+    if (s != dynamics::ModelStatus::kOk) return false;
+    geometry = dynamics::make_cassie_constraint_geometry();
+    B = dynamics::cassie_actuation_matrix<kKind>();
+    for (int j = 0; j < kJ; ++j) {
+      if constexpr (kFull) {
+        full_joint[j] = j;
+      } else {
+        full_joint[j] = cassie::kSimpleToFull[j];
+      }
+    }
+    for (int i = 0; i < kNv; ++i) joint_limited[i] = false;
+    for (int side = 0; side < 2; ++side) {
+      const cassie::LegTable lt = cassie::leg_table(static_cast<cassie::LegSide>(side));
+      for (int j = 0; j < kJ; ++j) {
+        const cassie::BodyParams& b = lt.body[cassie::kJointBody[full_joint[j]]];
+        const int i = v_index(side, j);
+        joint_limited[i] = b.limited;
+        joint_lo[i] = b.range_lo_rad;
+        joint_hi[i] = b.range_hi_rad;
+      }
+    }
+    return true;
+  }
+
+  // (q, v) of the model from the table's (x, ẋ): ZYX Euler → quaternion, Euler rates → body rate
+  // ω_B = E(φ, θ) (φ̇, θ̇, ψ̇) (derivative of R = Rz Ry Rx, expressed in the body frame).
+  static void table_to_model(const double* x, const double* xd, VecQ& q, VecV& v) {
+    double quat[4];
+    euler_zyx_to_quaternion(x[3], x[4], x[5], quat);
+    for (int i = 0; i < 3; ++i) q(i) = x[i];
+    for (int i = 0; i < 4; ++i) q(3 + i) = quat[i];
+    for (int i = 6; i < kNv; ++i) q(i + 1) = x[i];
+    const double cr = std::cos(x[3]), sr = std::sin(x[3]), cp = std::cos(x[4]), sp = std::sin(x[4]);
+    for (int i = 0; i < 3; ++i) v(i) = xd[i];
+    v(3) = xd[3] - sp * xd[5];
+    v(4) = cr * xd[4] + sr * cp * xd[5];
+    v(5) = -sr * xd[4] + cr * cp * xd[5];
+    for (int i = 6; i < kNv; ++i) v(i) = xd[i];
+  }
+
+  // The inverse: (x, ẋ) from (q, v), with (φ̇, θ̇, ψ̇) = E⁻¹ ω_B.
+  static void model_to_table(const VecQ& q, const VecV& v, double* x, double* xd) {
+    const double quat[4] = {q(3), q(4), q(5), q(6)};
+    double rpy[3];
+    quaternion_to_euler_zyx(quat, rpy);
+    for (int i = 0; i < 3; ++i) x[i] = q(i);
+    for (int i = 0; i < 3; ++i) x[3 + i] = rpy[i];
+    for (int i = 6; i < kNv; ++i) x[i] = q(i + 1);
+    const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]), cp = std::cos(rpy[1]), tp = std::tan(rpy[1]);
+    for (int i = 0; i < 3; ++i) xd[i] = v(i);
+    xd[3] = v(3) + sr * tp * v(4) + cr * tp * v(5);
+    xd[4] = cr * v(4) - sr * v(5);
+    xd[5] = (sr * v(4) + cr * v(5)) / cp;
+    for (int i = 6; i < kNv; ++i) xd[i] = v(i);
+  }
+
+  // Outputs y, their Jacobian J_y (ẏ = J_y v) and drift J̇_y v of one domain, evaluated with the
+  // spring deflections and rates zeroed (table prose): kin0 is the kinematics of (q₀, v₀), and
+  // the spring columns of J_y are zeroed so that the springs' own accelerations do not enter.
+  // Stance/swing points are the foot frame origins (the point gaits/gait_table.hpp calls p_stance,
+  // p_swing: the optimizer's foot body origin); the COM proxy is p̄_com.
+  template <int kOut>
+  bool outputs(const VecQ& q, const VecV& v, double* y, double* yd,
+               Eigen::Matrix<double, kOut, kNv>& Jy, double* bias) {
+    VecQ q0 = q;
+    VecV v0 = v;
+    if constexpr (kFull) {
+      // Fixed-size segments with constant indices (a loop over an index table trips GCC's
+      // -Warray-bounds on the inlined Eigen accessors).
+      constexpr int kS0 = v_index(0, cassie::kShin), kH0 = v_index(0, cassie::kHeelSpring);
+      constexpr int kS1 = v_index(1, cassie::kShin), kH1 = v_index(1, cassie::kHeelSpring);
+      static_assert(kH1 + 1 < kNq, "spring index");
+      q0.template segment<1>(kS0 + 1).setZero();
+      q0.template segment<1>(kH0 + 1).setZero();
+      q0.template segment<1>(kS1 + 1).setZero();
+      q0.template segment<1>(kH1 + 1).setZero();
+      v0.template segment<1>(kS0).setZero();
+      v0.template segment<1>(kH0).setZero();
+      v0.template segment<1>(kS1).setZero();
+      v0.template segment<1>(kH1).setZero();
+    }
+    if (dynamics::compute_kinematics(model, q0, v0, kin0) != dynamics::KinematicsStatus::kOk) return false;
+    Eigen::Matrix<double, 3, kNv> Jl, Ja, Jl_c, Ja_c;
+    const Eigen::Vector3d com_offset(0.0, 0.0, kAverageComOffsetZ_m);
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    dynamics::point_jacobian(model, kin0, 0, com_offset, Jl_c, Ja_c);
+    const Eigen::Vector3d p_c = dynamics::point_position_W(kin0, 0, com_offset);
+    const Eigen::Vector3d b_c = dynamics::point_bias_acceleration_W(kin0, 0, com_offset);
+    Jy.setZero();
+    auto com_minus_foot = [&](int side, int row) {
+      const int fb = dynamics::cassie_body<kKind>(static_cast<cassie::LegSide>(side), Traits::kFoot);
+      dynamics::point_jacobian(model, kin0, fb, zero, Jl, Ja);
+      const Eigen::Vector3d p_f = dynamics::point_position_W(kin0, fb, zero);
+      const Eigen::Vector3d b_f = dynamics::point_bias_acceleration_W(kin0, fb, zero);
+      for (int i = 0; i < 3; ++i) {
+        y[row + i] = p_c(i) - p_f(i);
+        Jy.row(row + i) = Jl_c.row(i) - Jl.row(i);
+        bias[row + i] = b_c(i) - b_f(i);
+      }
+    };
+    auto joint = [&](int side, int j, int row) {
+      const int iv = v_index(side, j);
+      y[row] = q0(iv + 1);
+      Jy(row, iv) = 1.0;
+      bias[row] = 0.0;
+    };
+    com_minus_foot(0, 0);
+    joint(0, cassie::kHipYaw, 3);
+    if constexpr (kOut == gaits::kDsOutputs) {
+      // Pelvis roll and pitch: rows of (φ̇, θ̇, ψ̇) = E⁻¹ ω_B; η̈ = E⁻¹ (ω̇_B − Ė η̇).
+      const double quat[4] = {q0(3), q0(4), q0(5), q0(6)};
+      double rpy[3];
+      quaternion_to_euler_zyx(quat, rpy);
+      const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]), cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
+      const double tp = sp / cp;
+      const double wx = v0(3), wy = v0(4), wz = v0(5);
+      const double dr = wx + sr * tp * wy + cr * tp * wz, dp = cr * wy - sr * wz, dy = (sr * wy + cr * wz) / cp;
+      const double e0 = -cp * dp * dy;
+      const double e1 = -sr * dr * dp + cr * cp * dr * dy - sr * sp * dp * dy;
+      const double e2 = -cr * dr * dp - sr * cp * dr * dy - cr * sp * dp * dy;
+      y[4] = rpy[0];
+      y[5] = rpy[1];
+      Jy(4, 3) = 1.0;
+      Jy(4, 4) = sr * tp;
+      Jy(4, 5) = cr * tp;
+      Jy(5, 4) = cr;
+      Jy(5, 5) = -sr;
+      bias[4] = -(e0 + sr * tp * e1 + cr * tp * e2);
+      bias[5] = -(cr * e1 - sr * e2);
+    } else {
+      com_minus_foot(1, 4);
+      joint(1, cassie::kHipYaw, 7);
+      // Swing sole pitch d_z, d = R_WF a: ḋ = ω × d, d̈ = ω̇ × d + ω × (ω × d).
+      const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
+      dynamics::point_jacobian(model, kin0, fb, zero, Jl, Ja);
+      const Eigen::Vector3d d = kin0.R_WB[fb] * geometry.sole_axis_foot[1];
+      const Eigen::Vector3d w = dynamics::angular_velocity_W(kin0, fb);
+      const Eigen::Vector3d al = dynamics::angular_bias_acceleration_W(kin0, fb);
+      y[8] = d(2);
+      Jy.row(8) = d(1) * Ja.row(0) - d(0) * Ja.row(1);
+      bias[8] = al.cross(d)(2) + w.cross(w.cross(d))(2);
+    }
+    if constexpr (kFull) {
+      for (int side = 0; side < 2; ++side) {
+        Jy.col(v_index(side, cassie::kShin)).setZero();
+        Jy.col(v_index(side, cassie::kHeelSpring)).setZero();
+      }
+    }
+    for (int o = 0; o < kOut; ++o) yd[o] = Jy.row(o).dot(v0);
+    return true;
+  }
+
+  // Table torques linearly interpolated between the DS nodes (t since DS start).
+  VecU table_torque(double t) const {
+    const int first = t <= table.ds_duration_s + 1e-12 ? 0 : table.num_ds_nodes;
+    const int count = first == 0 ? table.num_ds_nodes : table.num_ss_nodes;
+    int k = first;
+    while (k + 2 < first + count && table.nodes[k + 1].t_s < t) ++k;
+    const gaits::GaitNode& a = table.nodes[k];
+    const gaits::GaitNode& b = table.nodes[k + 1];
+    const double span = b.t_s - a.t_s;
+    const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
+    VecU u;
+    for (int m = 0; m < kMotors; ++m) u(m) = (1.0 - w) * a.u_Nm[m] + w * b.u_Nm[m];
+    return u;
+  }
+
+  // The controller of one domain at (q, v), time t since DS start (see gait_checker.hpp):
+  // v̇ and λ are affine in u through the constrained dynamics,
+  //   λ = S⁻¹ (c − J D⁻¹ (F_s − h + B u)),  S = J D⁻¹ Jᵀ,  c = −J̇ v − 2ω_b J v − ω_b² (Γ − Γ*),
+  //   v̇ = D⁻¹ (F_s − h + B u + Jᵀ λ) = a₀ + A u,
+  // and the output rows J_y v̇ = ÿ_cmd − J̇_y v are G u = g with G = J_y A.
+  template <CassieDomain kDom, int kOut>
+  GaitCheckStatus evaluate(const VecQ& q, const VecV& v, double t, const Domain& dom,
+                           Sample<dynamics::cassie_domain_rows(kDom)>& s) {
+    constexpr int kNc = dynamics::cassie_domain_rows(kDom);
+    if (dynamics::compute_kinematics(model, q, v, kin) != dynamics::KinematicsStatus::kOk) {
+      return GaitCheckStatus::kDynamicsFailed;
+    }
+    dynamics::mass_matrix(model, kin, D, crba);
+    dynamics::bias_forces(model, kin, h, rnea);
+    r0 = dynamics::cassie_spring_forces<double, kKind>(springs, q, v) - h;
+    dynamics::HolonomicConstraints<double, kNc, kNv> hc;
+    if (dynamics::cassie_domain_constraints<double, kKind, kDom>(model, geometry, q, kin, hc) !=
+        dynamics::ConstraintStatus::kOk) {
+      return GaitCheckStatus::kDynamicsFailed;
+    }
+    llt_D.compute(D);
+    if (llt_D.info() != Eigen::Success) return GaitCheckStatus::kDynamicsFailed;
+    const Eigen::Matrix<double, kNv, kNc> minv_JT = llt_D.solve(hc.J.transpose());
+    minv_r0 = llt_D.solve(r0);
+    minv_B = llt_D.solve(B);
+    const Eigen::Matrix<double, kNc, kNc> S = hc.J * minv_JT;
+    const Eigen::LLT<Eigen::Matrix<double, kNc, kNc>> llt_S(S);
+    if (llt_S.info() != Eigen::Success) return GaitCheckStatus::kDynamicsFailed;
+    Eigen::Matrix<double, kNc, 1> c = -hc.Jdot_v;
+    const double wb = config.baumgarte_rate_radps;
+    if (wb > 0.0) {
+      const Eigen::Matrix<double, kNc, 1> Jv = hc.J * v;
+      const int feet_rows = kNc - 2;
+      for (int r = 0; r < kNc; ++r) {
+        double err = hc.gamma(r);
+        if (r < feet_rows) {
+          err -= gamma_target[r];
+          if (r % dynamics::kFootContactRows == 4) err = wrap_angle(err);
+        }
+        c(r) -= 2.0 * wb * Jv(r) + wb * wb * err;
+      }
+    }
+    const Eigen::Matrix<double, kNc, 1> lambda0 = llt_S.solve(c - hc.J * minv_r0);
+    const Eigen::Matrix<double, kNc, kMotors> lambda_u = -llt_S.solve(hc.J * minv_B);
+    a0 = minv_r0 + minv_JT * lambda0;
+    A = minv_B + minv_JT * lambda_u;
+
+    Eigen::Matrix<double, kOut, kNv> Jy;
+    double yd[kOut], bias[kOut];
+    if (!outputs<kOut>(q, v, s.y, yd, Jy, bias)) return GaitCheckStatus::kDynamicsFailed;
+    const double T = dom.duration_s;
+    const double phase = (t - dom.t0_s) / T;
+    const double kp = table.bounds.kp, kd = table.bounds.kd;
+    Eigen::Matrix<double, kOut, 1> g;
+    for (int o = 0; o < kOut; ++o) {
+      const double* alpha = dom.alpha[o];
+      const double b0 = gaits::bezier_value(alpha, phase);
+      const double b1 = gaits::bezier_d1(alpha, phase) / T;
+      const double b2 = gaits::bezier_d2(alpha, phase) / (T * T);
+      s.y_des[o] = b0;
+      const double ydd_cmd = b2 - kd * (yd[o] - b1) - kp * (s.y[o] - b0);
+      g(o) = ydd_cmd - bias[o] - Jy.row(o).dot(a0);
+    }
+    const Eigen::Matrix<double, kOut, kMotors> G = Jy * A;
+    if constexpr (kOut == gaits::kSsOutputs) {
+      // Square: the 9 powered motors (left toe held at 0) for the 9 outputs.
+      Eigen::Matrix<double, kOut, kOut> G9;
+      for (int m = 0, col = 0; m < kMotors; ++m) {
+        if (m == kStanceToeMotor) continue;
+        if (col < kOut) G9.col(col) = G.col(m);
+        ++col;
+      }
+      const Eigen::FullPivLU<Eigen::Matrix<double, kOut, kOut>> lu(G9);
+      if (!lu.isInvertible()) return GaitCheckStatus::kOutputsSingular;
+      const Eigen::Matrix<double, kOut, 1> u9 = lu.solve(g);
+      for (int m = 0, col = 0; m < kMotors; ++m) {
+        if (m == kStanceToeMotor) {
+          s.u(m) = 0.0;
+          continue;
+        }
+        s.u(m) = u9(col < kOut ? col : 0);
+        ++col;
+      }
+    } else {
+      // min |u − u_table|² subject to G u = g:  u = u_t + Gᵀ (G Gᵀ)⁻¹ (g − G u_t).
+      const VecU u_ref = table_torque(t);
+      const Eigen::LLT<Eigen::Matrix<double, kOut, kOut>> llt_G(G * G.transpose());
+      if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
+      s.u = u_ref + G.transpose() * llt_G.solve(g - G * u_ref);
+    }
+    s.lambda = lambda0 + lambda_u * s.u;
+    s.vdot = a0 + A * s.u;
+    return GaitCheckStatus::kOk;
+  }
+
+  // Configuration rate: ṗ = v_lin (world), quat rate ½ quat ⊗ (0, ω_B), joints q̇ = v.
+  static void configuration_rate(const VecQ& q, const VecV& v, VecQ& qd) {
+    for (int i = 0; i < 3; ++i) qd(i) = v(i);
+    const double w = q(3), x = q(4), y = q(5), z = q(6), ox = v(3), oy = v(4), oz = v(5);
+    qd(3) = 0.5 * (-x * ox - y * oy - z * oz);
+    qd(4) = 0.5 * (w * ox + y * oz - z * oy);
+    qd(5) = 0.5 * (w * oy + z * ox - x * oz);
+    qd(6) = 0.5 * (w * oz + x * oy - y * ox);
+    for (int i = 6; i < kNv; ++i) qd(i + 1) = v(i);
+  }
+  static void normalize_quaternion(VecQ& q) { q.template segment<4>(3).normalize(); }
+
+  // --- The run ---------------------------------------------------------------------------------
+  GaitCheckReport report;
+  Worst friction_x{true}, friction_y{true}, normal{false}, zmp{true}, torsion{true}, torque{true};
+  Worst joint_limit{true}, swing_min{false}, swing_max{true}, track_ds{true}, track_ss{true};
+  Worst clear_window[3] = {Worst(false), Worst(false), Worst(false)};
+  Worst clear_exact[3] = {Worst(false), Worst(false), Worst(false)};
+  double clear_exact_dist[3] = {1e9, 1e9, 1e9};
+  Worst plan_pos{true}, plan_ang{true}, plan_joint{true}, plan_lin_vel{true}, plan_rate{true}, plan_joint_rate{true};
+  Worst plan_com{true}, plan_spring{true}, plan_torque{true}, plan_force{true};
+  Worst node0_torque{true}, node0_force{true};  // the controller at the table's own node 0
+  double lift_force_N = 0.0;
+
+  double mu() const { return table.bounds.friction_mu; }
+
+  void check_contacts(const double* lambda, int num_feet, double t) {
+    for (int f = 0; f < num_feet; ++f) {
+      const double* l = lambda + f * dynamics::kFootContactRows;
+      const double fz = l[2];
+      const char* w = side_name(f);
+      friction_x.update(std::fabs(l[0]) - mu() * fz, t, w, "foot");
+      friction_y.update(std::fabs(l[1]) - mu() * fz, t, w, "foot");
+      normal.update(fz, t, w, "foot");
+      zmp.update(std::fabs(l[3]) - table.bounds.half_sole_length_m * fz, t, w, "foot");
+      torsion.update(std::fabs(l[4]) - table.bounds.torsion_arm_m * fz, t, w, "foot");
+    }
+  }
+
+  void check_state(const VecQ& q, const VecU& u, double t) {
+    for (int m = 0; m < kMotors; ++m) {
+      const double limit = config.torque_limit_scale * cassie::joint_torque_limit_Nm(cassie::kLegActuators[m % 5]);
+      torque.update(std::fabs(u(m)) - limit, t, side_name(m / 5), cassie::kLegActuators[m % 5].name);
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJ; ++j) {
+        const int i = v_index(side, j);
+        if (!joint_limited[i]) continue;
+        const double x = q(i + 1);
+        joint_limit.update(std::max(joint_lo[i] - x, x - joint_hi[i]), t, side_name(side), kJointNames[full_joint[j]]);
+      }
+    }
+  }
+
+  void check_tracking(const double* y, const double* y_des, int n, bool ss, double t) {
+    for (int o = 0; o < n; ++o) {
+      (ss ? track_ss : track_ds).update(std::fabs(y[o] - y_des[o]), t, ss ? kSsOutputNames[o] : kDsOutputNames[o], "");
+    }
+  }
+
+  // Swing (right) sole midpoint height, from `kin` of the last evaluation.
+  double swing_height() const {
+    const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
+    return dynamics::point_position_W(kin, fb, geometry.sole_mid_foot_m[1])(2);
+  }
+
+  double total_com_z(const VecQ& q) {
+    VecV zero = VecV::Zero();
+    dynamics::compute_kinematics(model, q, zero, kin0);
+    double m = 0.0, mz = 0.0;
+    for (int b = 0; b < model.num_bodies && b < kB; ++b) {
+      const dynamics::SpatialInertia<double>& I = model.bodies[b].inertia;
+      m += I.mass_kg;
+      mz += I.mass_kg * kin0.p_WB[b](2) + (kin0.R_WB[b] * I.h)(2);
+    }
+    return mz / m;
+  }
+
+  // Planned versus executed at node k (executed state q, v and torques u, sole forces lambda).
+  void compare_node(int k, const VecQ& q, const VecV& v, const VecU& u, const double* lambda, int num_feet) {
+    const gaits::GaitNode& n = table.nodes[k];
+    double x[kNv], xd[kNv];
+    model_to_table(q, v, x, xd);
+    const double t = n.t_s;
+    for (int i = 0; i < 3; ++i) {
+      const char* axis[3] = {"x", "y", "z"};
+      plan_pos.update(std::fabs(x[i] - n.x[i]), t, "base ", axis[i]);
+      plan_lin_vel.update(std::fabs(xd[i] - n.xd[i]), t, "base ", axis[i]);
+      const char* angle[3] = {"roll", "pitch", "yaw"};
+      plan_ang.update(std::fabs(wrap_angle(x[3 + i] - n.x[3 + i])), t, "base ", angle[i]);
+      plan_rate.update(std::fabs(xd[3 + i] - n.xd[3 + i]), t, "base ", angle[i]);
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJ; ++j) {
+        const int i = v_index(side, j);
+        plan_joint.update(std::fabs(x[i] - n.x[i]), t, side_name(side), kJointNames[full_joint[j]]);
+        plan_joint_rate.update(std::fabs(xd[i] - n.xd[i]), t, side_name(side), kJointNames[full_joint[j]]);
+      }
+    }
+    plan_com.update(std::fabs(total_com_z(q) - n.p_com_W_m[2]), t, "", "");
+    if constexpr (kFull) {
+      const int sj[4][2] = {{0, cassie::kShin}, {0, cassie::kHeelSpring}, {1, cassie::kShin}, {1, cassie::kHeelSpring}};
+      for (int k2 = 0; k2 < 4; ++k2) {
+        plan_spring.update(std::fabs(q(v_index(sj[k2][0], sj[k2][1]) + 1) - n.spring_rad[k2]), t,
+                           side_name(sj[k2][0]), kJointNames[sj[k2][1]]);
+      }
+    }
+    for (int m = 0; m < kMotors; ++m) {
+      plan_torque.update(std::fabs(u(m) - n.u_Nm[m]), t, side_name(m / 5), cassie::kLegActuators[m % 5].name);
+      if (k == 0) node0_torque.update(std::fabs(u(m) - n.u_Nm[m]), t, side_name(m / 5), cassie::kLegActuators[m % 5].name);
+    }
+    for (int f = 0; f < num_feet; ++f) {
+      const double* planned = f == 0 ? n.f_left_W_N : n.f_right_W_N;
+      for (int i = 0; i < 3; ++i) {
+        const double df = std::fabs(lambda[f * dynamics::kFootContactRows + i] - planned[i]);
+        plan_force.update(df, t, side_name(f), "foot");
+        if (k == 0) node0_force.update(df, t, side_name(f), "foot");
+      }
+    }
+  }
+
+  // RK4 over one domain from t0 for `steps` steps of dt; checks at the start of every step and at
+  // the end. Node k of the domain is compared at step k · steps_per_interval.
+  template <CassieDomain kDom, int kOut>
+  GaitCheckStatus integrate(VecQ& q, VecV& v, const Domain& dom, int steps, int first_node, int num_nodes) {
+    constexpr int kNc = dynamics::cassie_domain_rows(kDom);
+    const int num_feet = kDom == CassieDomain::kDoubleSupport ? 2 : 1;
+    const double dt = dom.duration_s / steps;
+    const int per_node = (num_nodes > 1 && steps % (num_nodes - 1) == 0) ? steps / (num_nodes - 1) : 0;
+    Sample<kNc> s1, s2, s3, s4;
+    VecQ qd1, qd2, qd3, qd4, qs;
+    VecV vs;
+    for (int n = 0; n <= steps; ++n) {
+      const double t = dom.t0_s + n * dt;
+      GaitCheckStatus st = evaluate<kDom, kOut>(q, v, t, dom, s1);
+      if (st != GaitCheckStatus::kOk) {
+        report.failure_time_s = t;
+        return st;
+      }
+      check_contacts(s1.lambda.data(), num_feet, t);
+      check_state(q, s1.u, t);
+      check_tracking(s1.y, s1.y_des, kOut, dom.single_support, t);
+      if (dom.single_support) {
+        const double z = swing_height();
+        swing_min.update(z, t, "right sole", "");
+        swing_max.update(z, t, "right sole", "");
+        const double phase = n / static_cast<double>(steps);
+        for (int c = 0; c < 3; ++c) {
+          const double centre = 0.25 * (c + 1);
+          if (std::fabs(phase - centre) <= config.clearance_window + 1e-12) {
+            // Best height within the window: the clearance must be reached around that phase.
+            if (!clear_window[c].seen || z > clear_window[c].value) {
+              clear_window[c].seen = true;
+              clear_window[c].value = z;
+              clear_window[c].t_s = t;
+              clear_window[c].where = "right sole";
+            }
+          }
+          if (std::fabs(phase - centre) < clear_exact_dist[c]) {
+            clear_exact_dist[c] = std::fabs(phase - centre);
+            clear_exact[c].seen = true;
+            clear_exact[c].value = z;
+            clear_exact[c].t_s = t;
+            clear_exact[c].where = "right sole";
+          }
+        }
+      } else if (n == steps) {
+        lift_force_N = s1.lambda(dynamics::kFootContactRows + 2);
+      }
+      if (per_node > 0 && n % per_node == 0) compare_node(first_node + n / per_node, q, v, s1.u, s1.lambda.data(), num_feet);
+      if (n == steps) break;
+      ++report.steps;
+      // Classical RK4 on (q, v); the quaternion is integrated in R⁴ and renormalised.
+      configuration_rate(q, v, qd1);
+      auto stage = [&](const VecQ& dq, const Sample<kNc>& prev, double step, Sample<kNc>& out, VecQ& qd_out) {
+        qs = q + step * dq;
+        normalize_quaternion(qs);
+        vs = v + step * prev.vdot;
+        const GaitCheckStatus ss = evaluate<kDom, kOut>(qs, vs, t + step, dom, out);
+        configuration_rate(qs, vs, qd_out);
+        return ss;
+      };
+      if ((st = stage(qd1, s1, 0.5 * dt, s2, qd2)) != GaitCheckStatus::kOk ||
+          (st = stage(qd2, s2, 0.5 * dt, s3, qd3)) != GaitCheckStatus::kOk ||
+          (st = stage(qd3, s3, dt, s4, qd4)) != GaitCheckStatus::kOk) {
+        report.failure_time_s = t;
+        return st;
+      }
+      q += (dt / 6.0) * (qd1 + 2.0 * qd2 + 2.0 * qd3 + qd4);
+      v += (dt / 6.0) * (s1.vdot + 2.0 * s2.vdot + 2.0 * s3.vdot + s4.vdot);
+      normalize_quaternion(q);
+    }
+    return GaitCheckStatus::kOk;
+  }
+
+  void add(const char* group, const char* name, const char* unit, const Worst& w, double bound, bool informational = false) {
+    GaitCheckItem it;
+    it.group = group;
+    it.name = name;
+    it.unit = unit;
+    it.where = w.where;
+    it.value = w.value;
+    it.bound = bound;
+    it.upper = w.upper;
+    it.t_s = w.t_s;
+    it.informational = informational;
+    report.items.push_back(it);
+  }
+  void add_value(const char* group, const char* name, const char* unit, const char* where, double value, double bound,
+                 bool upper, double t, bool informational = false) {
+    Worst w(upper);
+    w.update(value, t, where, "");
+    add(group, name, unit, w, bound, informational);
+  }
+
+  void add_constraint_items() {
+    add("info", "node 0 torque vs table", "N m", node0_torque, 0.0, true);
+    add("info", "node 0 sole force vs table", "N", node0_force, 0.0, true);
+    const double tolN = config.contact_force_tol_N;
+    add("constraint", "friction x", "N (|f_x| - mu f_z)", friction_x, tolN);
+    add("constraint", "friction y", "N (|f_y| - mu f_z)", friction_y, tolN);
+    add("constraint", "normal force", "N (f_z)", normal, -tolN);
+    add("constraint", "zmp", "N m (|M_pitch| - l f_z)", zmp, tolN * table.bounds.half_sole_length_m);
+    add("constraint", "torsion", "N m (|M_yaw| - a f_z)", torsion, tolN * table.bounds.torsion_arm_m);
+    add("constraint", "torque limit", "N m (|u| - limit)", torque, 0.0);
+    add("constraint", "joint limit", "rad (beyond range)", joint_limit, 0.0);
+    add("constraint", "swing height min", "m", swing_min, -config.swing_ground_tol_m);
+    add("constraint", "swing height max", "m", swing_max, table.bounds.max_swing_height_m);
+    const char* clear_names[3] = {"clearance 1/4 (window)", "clearance 1/2 (window)", "clearance 3/4 (window)"};
+    const char* exact_names[3] = {"clearance 1/4 (exact phase)", "clearance 1/2 (exact phase)",
+                                  "clearance 3/4 (exact phase)"};
+    for (int c = 0; c < 3; ++c) {
+      const double bound = c == 1 ? table.bounds.min_clearance_mid_m : table.bounds.min_clearance_quarter_m;
+      add("constraint", clear_names[c], "m", clear_window[c], bound);
+      add("info", exact_names[c], "m", clear_exact[c], bound, true);
+    }
+    add("constraint", "tracking DS", "m or rad", track_ds, config.tracking_tol);
+    add("constraint", "tracking SS", "m or rad", track_ss, config.tracking_tol);
+  }
+
+  static int steps_for(double duration, int intervals, double step) {
+    const int per = std::max(1, static_cast<int>(std::ceil(duration / intervals / step - 1e-9)));
+    return per * intervals;
+  }
+
+  void run() {
+    report.table_name = table.name != nullptr ? table.name : "?";
+    const int nds = table.num_ds_nodes, nss = table.num_ss_nodes;
+    if (table.num_coordinates != kNv || nds < 2 || nss < 2 || nds + nss > gaits::kMaxGaitNodes ||
+        !(table.ds_duration_s > 0.0) || !(table.ss_duration_s > 0.0) || !(config.step_s > 0.0)) {
+      report.status = GaitCheckStatus::kBadTable;
+      return;
+    }
+    if (!init()) {
+      report.status = GaitCheckStatus::kModelFailed;
+      return;
+    }
+    VecQ q;
+    VecV v;
+    table_to_model(table.nodes[0].x, table.nodes[0].xd, q, v);
+    {
+      dynamics::HolonomicConstraints<double, kNcDs, kNv> hc;
+      dynamics::compute_kinematics(model, q, v, kin);
+      if (dynamics::cassie_domain_constraints<double, kKind, CassieDomain::kDoubleSupport>(model, geometry, q, kin, hc) !=
+          dynamics::ConstraintStatus::kOk) {
+        report.status = GaitCheckStatus::kDynamicsFailed;
+        return;
+      }
+      for (int r = 0; r < kNcDs; ++r) gamma_target[r] = r < kNcDs - 2 ? hc.gamma(r) : 0.0;
+    }
+    const double T = table.ds_duration_s + table.ss_duration_s;
+    const Domain ds{false, gaits::kDsOutputs, table.alpha_ds, table.ds_duration_s, 0.0};
+    const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, table.ds_duration_s};
+    const int ds_steps = steps_for(table.ds_duration_s, nds - 1, config.step_s);
+    const int ss_steps = steps_for(table.ss_duration_s, nss - 1, config.step_s);
+    report.ds_step_s = table.ds_duration_s / ds_steps;
+    report.ss_step_s = table.ss_duration_s / ss_steps;
+    GaitCheckStatus st = integrate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, ds, ds_steps, 0, nds);
+    if (st == GaitCheckStatus::kOk) {
+      st = integrate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, ss, ss_steps, nds, nss);
+    }
+    report.status = st;
+    // The step's constraint margins up to where the integration stopped (all of it if it did not).
+    add_constraint_items();
+    add_value("constraint", "integration reached", "s", "", st == GaitCheckStatus::kOk ? T : report.failure_time_s, T,
+              false, report.failure_time_s);
+    if (st != GaitCheckStatus::kOk) return;
+
+    // Touchdown: right sole height before the impact, then the inelastic impact into DS.
+    dynamics::compute_kinematics(model, q, v, kin);
+    const double touchdown_z = swing_height();
+    VecV v_plus;
+    Eigen::Matrix<double, kNcDs, 1> impulse;
+    if (dynamics::cassie_impact<double, kKind, CassieDomain::kDoubleSupport>(model, geometry, q, v, v_plus, impulse,
+                                                                             impact_ws) !=
+        dynamics::CassieDynamicsStatus::kOk) {
+      report.status = GaitCheckStatus::kDynamicsFailed;
+      report.failure_time_s = T;
+      return;
+    }
+    double x[kNv], xd[kNv], px[kNv], pxd[kNv];
+    model_to_table(q, v_plus, x, xd);
+    relabel_coordinates(x, px, kNv);
+    relabel_coordinates(xd, pxd, kNv);
+    px[0] -= table.vx_mps * T;  // the pelvis advances v_x T per step (table gauge: x = 0 at node 0)
+    const gaits::GaitNode& n0 = table.nodes[0];
+    Worst per_pos(true), per_ang(true), per_joint(true), per_lin(true), per_rate(true), per_joint_rate(true);
+    const char* axis[3] = {"x", "y", "z"};
+    const char* angle[3] = {"roll", "pitch", "yaw"};
+    for (int i = 0; i < 3; ++i) {
+      per_pos.update(std::fabs(px[i] - n0.x[i]), T, "base ", axis[i]);
+      per_lin.update(std::fabs(pxd[i] - n0.xd[i]), T, "base ", axis[i]);
+      per_ang.update(std::fabs(wrap_angle(px[3 + i] - n0.x[3 + i])), T, "base ", angle[i]);
+      per_rate.update(std::fabs(pxd[3 + i] - n0.xd[3 + i]), T, "base ", angle[i]);
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJ; ++j) {
+        const int i = v_index(side, j);
+        per_joint.update(std::fabs(px[i] - n0.x[i]), T, side_name(side), kJointNames[full_joint[j]]);
+        per_joint_rate.update(std::fabs(pxd[i] - n0.xd[i]), T, side_name(side), kJointNames[full_joint[j]]);
+      }
+    }
+
+    add_value("constraint", "impact normal impulse", "N s", "right foot", impulse(dynamics::kFootContactRows + 2), 0.0,
+              false, T);
+    add_value("info", "lift force (right f_z at DS end)", "N", "right foot", lift_force_N, 0.0, true,
+              table.ds_duration_s, true);
+
+    add_value("periodicity", "touchdown sole height", "m (|z|)", "right sole", std::fabs(touchdown_z),
+              config.touchdown_height_tol_m, true, T);
+    add("periodicity", "periodic base position", "m", per_pos, config.periodic_pos_tol_m);
+    add("periodicity", "periodic base angles", "rad", per_ang, config.periodic_angle_tol_rad);
+    add("periodicity", "periodic joint angles", "rad", per_joint, config.periodic_angle_tol_rad);
+    add("periodicity", "periodic base velocity", "m/s", per_lin, config.periodic_lin_vel_tol_mps);
+    add("periodicity", "periodic base rates", "rad/s", per_rate, config.periodic_rate_tol_radps);
+    add("periodicity", "periodic joint rates", "rad/s", per_joint_rate, config.periodic_rate_tol_radps);
+
+    add("plan", "plan base position", "m", plan_pos, config.plan_pos_tol_m);
+    add("plan", "plan base angles", "rad", plan_ang, config.plan_angle_tol_rad);
+    add("plan", "plan joint angles", "rad", plan_joint, config.plan_angle_tol_rad);
+    add("plan", "plan base velocity", "m/s", plan_lin_vel, config.plan_lin_vel_tol_mps);
+    add("plan", "plan base rates", "rad/s", plan_rate, config.plan_rate_tol_radps);
+    add("plan", "plan joint rates", "rad/s", plan_joint_rate, config.plan_rate_tol_radps);
+    add("plan", "plan COM height", "m", plan_com, config.plan_com_height_tol_m);
+    if constexpr (kFull) add("plan", "plan spring deflection", "rad", plan_spring, config.plan_spring_tol_rad);
+    add("info", "plan torque", "N m", plan_torque, 0.0, true);
+    add("info", "plan sole force", "N", plan_force, 0.0, true);
+  }
+};
+
+}  // namespace
+
+GaitCheckReport check_gait(const gaits::GaitTable& table, const GaitCheckConfig& config) {
+  GaitCheckReport report;
+  if (table.model == gaits::GaitModel::kFull) {
+    auto c = std::make_unique<Checker<CassieModelKind::kFull>>(table, config);
+    c->run();
+    report = std::move(c->report);
+  } else if (table.model == gaits::GaitModel::kSimple) {
+    auto c = std::make_unique<Checker<CassieModelKind::kSimple>>(table, config);
+    c->run();
+    report = std::move(c->report);
+  } else {
+    report.status = GaitCheckStatus::kBadTable;
+  }
+  report.pass = report.status == GaitCheckStatus::kOk && !report.items.empty();
+  for (const GaitCheckItem& it : report.items) report.pass = report.pass && it.pass();
+  return report;
+}
+
+void print_gait_check_report(const GaitCheckReport& report, std::FILE* out) {
+  if (out == nullptr) out = stdout;
+  std::fprintf(out, "gait check %s: %s (status %s", report.table_name.c_str(), report.pass ? "PASS" : "FAIL",
+               to_string(report.status));
+  if (report.status != GaitCheckStatus::kOk) std::fprintf(out, " at t = %.4f s", report.failure_time_s);
+  std::fprintf(out, "), %d RK4 steps (DS %.3g ms, SS %.3g ms)\n", report.steps, 1e3 * report.ds_step_s,
+               1e3 * report.ss_step_s);
+  std::fprintf(out, "  %-4s %-12s %-34s %13s %3s %11s %11s %8s  %-22s %s\n", "", "group", "check", "worst", "", "bound",
+               "margin", "t [s]", "where", "unit");
+  for (const GaitCheckItem& it : report.items) {
+    const char* mark = it.informational ? "    " : (it.pass() ? "ok  " : "FAIL");
+    std::fprintf(out, "  %s %-12s %-34s %13.6g %3s %11.6g %11.4g %8.4f  %-22s %s\n", mark, it.group.c_str(),
+                 it.name.c_str(), it.value, it.upper ? "<=" : ">=", it.bound, it.margin(), it.t_s, it.where.c_str(),
+                 it.unit.c_str());
+  }
+}
+
+}  // namespace host_sim

@@ -1,0 +1,169 @@
+// The independent gait checker (host_sim/gait_check/gait_checker.hpp): its conventions against
+// closed forms, its controller against the table's own node 0, and its ability to fail — copies of
+// a baked table with a corrupted Bézier coefficient, a reduced friction coefficient, or scaled
+// torque limits must each be flagged by the check that measures them.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "gaits/gait_tables.hpp"
+#include "host_sim/gait_check/gait_checker.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+namespace {
+
+const host_sim::GaitCheckItem& item(const host_sim::GaitCheckReport& r, const char* name) {
+  const host_sim::GaitCheckItem* it = r.find(name);
+  CHECK_TEXT(it != nullptr, name);
+  return *it;
+}
+
+// One check of a table with the default configuration (recomputed per test: a cached report would
+// outlive the test and count as a leak; the simple table takes ~0.1 s).
+host_sim::GaitCheckReport baseline(const gaits::GaitTable& t) { return host_sim::check_gait(t, {}); }
+
+std::string failing_items(const host_sim::GaitCheckReport& r) {
+  std::string s = r.table_name + " (" + host_sim::to_string(r.status) + "):";
+  for (const host_sim::GaitCheckItem& it : r.items) {
+    if (!it.pass()) s += " [" + it.name + " " + std::to_string(it.value) + " vs " + std::to_string(it.bound) + "]";
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_GROUP(GaitCheckerConventions){};
+
+TEST(GaitCheckerConventions, EulerToQuaternionMatchesRzRyRxProduct) {
+  const double angles[][3] = {{0.1, -0.2, 0.3}, {-0.7, 0.4, 2.5}, {0.0, 0.0, 0.0}, {1.2, -1.3, -3.0}};
+  for (const auto& a : angles) {
+    double quat[4];
+    host_sim::euler_zyx_to_quaternion(a[0], a[1], a[2], quat);
+    const Eigen::Matrix3d R_expected = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+    const Eigen::Matrix3d R = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).toRotationMatrix();
+    CHECK((R - R_expected).cwiseAbs().maxCoeff() < 1e-14);
+    double rpy[3];
+    host_sim::quaternion_to_euler_zyx(quat, rpy);
+    for (int i = 0; i < 3; ++i) DOUBLES_EQUAL(a[i], rpy[i], 1e-12);
+  }
+}
+
+TEST(GaitCheckerConventions, RelabelSwapsLegsNegatesLateralCoordinatesAndIsAnInvolution) {
+  for (int nv : {18, 22}) {
+    const int joints = (nv - 6) / 2;
+    double x[22], px[22], ppx[22];
+    for (int i = 0; i < nv; ++i) x[i] = 0.1 * (i + 1) + 0.01 * i * i;
+    host_sim::relabel_coordinates(x, px, nv);
+    host_sim::relabel_coordinates(px, ppx, nv);
+    for (int i = 0; i < nv; ++i) DOUBLES_EQUAL(x[i], ppx[i], 0.0);
+    DOUBLES_EQUAL(x[0], px[0], 0.0);
+    DOUBLES_EQUAL(-x[1], px[1], 0.0);
+    DOUBLES_EQUAL(x[2], px[2], 0.0);
+    DOUBLES_EQUAL(-x[3], px[3], 0.0);  // roll
+    DOUBLES_EQUAL(x[4], px[4], 0.0);   // pitch
+    DOUBLES_EQUAL(-x[5], px[5], 0.0);  // yaw
+    DOUBLES_EQUAL(-x[6 + joints], px[6], 0.0);          // left hip roll ← −right hip roll
+    DOUBLES_EQUAL(-x[6 + joints + 1], px[7], 0.0);      // left hip yaw ← −right hip yaw
+    DOUBLES_EQUAL(x[6 + joints + 2], px[8], 0.0);       // hip pitch unchanged
+    DOUBLES_EQUAL(x[6 + 3], px[6 + joints + 3], 0.0);   // right knee ← left knee
+  }
+  // The Euler relabelling is the mirror M R M, M = diag(1, −1, 1).
+  double q[4], qm[4];
+  host_sim::euler_zyx_to_quaternion(0.3, -0.2, 0.7, q);
+  host_sim::euler_zyx_to_quaternion(-0.3, -0.2, -0.7, qm);
+  const Eigen::Matrix3d M = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  const Eigen::Matrix3d Rm = Eigen::Quaterniond(qm[0], qm[1], qm[2], qm[3]).toRotationMatrix();
+  CHECK((M * R * M - Rm).cwiseAbs().maxCoeff() < 1e-14);
+}
+
+TEST_GROUP(GaitChecker){};
+
+// At node 0 the state is the table's own: the controller's (u, λ) must reproduce the table's
+// torques and sole forces, which checks the outputs, the constrained dynamics and the torque
+// selection against the optimizer's solution without sharing its code. Measured: 8e-9 N m / 3e-8 N
+// (simple), 1.7e-3 N m / 1e-2 N (full: the mild Baumgarte term acts on the table's ~1e-6 loop
+// residuals through stiff rows; 1.8e-6 N m without it). Bounds 1e-2 N m / 0.1 N.
+TEST(GaitChecker, ControllerReproducesTheTableAtNodeZero) {
+  for (const gaits::GaitTable* t : {&gaits::kGaitSteppingSimple, &gaits::kGaitSteppingFull}) {
+    const host_sim::GaitCheckReport r = baseline(*t);
+    CHECK_TEXT(item(r, "node 0 torque vs table").value < 1e-2, r.table_name.c_str());
+    CHECK_TEXT(item(r, "node 0 sole force vs table").value < 1e-1, r.table_name.c_str());
+  }
+}
+
+TEST(GaitChecker, ReportsABadTable) {
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  t->num_coordinates = 20;
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK(r.status == host_sim::GaitCheckStatus::kBadTable);
+  CHECK_FALSE(r.pass);
+}
+
+// The baked tables must pass. Both fail today (a finding reported to the lead, see the report of
+// issue 6 deliverable 3): the simple table pulls on the ground at lift (right f_z −31 N at the end
+// of DS) and overshoots max_swing_height between nodes (0.184 m > 0.18 m); the full table's
+// springs leave the plan within 7.5 ms of DS and its SS controller diverges. Enable when a
+// regenerated table passes `build/host/gait-check`.
+IGNORE_TEST(GaitChecker, PassesTheBakedSimpleTable) {
+  const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingSimple);
+  CHECK_TEXT(r.pass, failing_items(r).c_str());
+}
+
+IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
+  const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingFull);
+  CHECK_TEXT(r.pass, failing_items(r).c_str());
+}
+
+// Negative tests on the simple table (the one that integrates to the end). Each perturbation must
+// make its own check fail and move its margin well past the baseline's.
+TEST(GaitChecker, DetectsReducedFriction) {
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  t->bounds.friction_mu = 0.05;
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK_FALSE(r.pass);
+  const host_sim::GaitCheckItem& fy = item(r, "friction y");
+  CHECK_FALSE(fy.pass());
+  // The stance foot's lateral force in SS (~25 N at f_z ≈ 330 N, 0.6 would hold it) is what
+  // μ = 0.05 cannot: the worst excess is in SS, on the stance foot, several newtons.
+  CHECK(fy.t_s > t->ds_duration_s);
+  CHECK(fy.where == "left foot");
+  CHECK(fy.value > 5.0);
+}
+
+TEST(GaitChecker, DetectsTorqueLimits) {
+  const host_sim::GaitCheckReport base = baseline(gaits::kGaitSteppingSimple);
+  CHECK(item(base, "torque limit").pass());
+  host_sim::GaitCheckConfig config;
+  config.torque_limit_scale = 0.4;
+  const host_sim::GaitCheckReport r = host_sim::check_gait(gaits::kGaitSteppingSimple, config);
+  CHECK_FALSE(r.pass);
+  CHECK_FALSE(item(r, "torque limit").pass());
+}
+
+TEST(GaitChecker, DetectsACorruptedComHeightCoefficient) {
+  const host_sim::GaitCheckReport base = baseline(gaits::kGaitSteppingSimple);
+  CHECK(item(base, "plan base position").pass());
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  t->alpha_ss[2][3] += 0.02;  // p̄_com − p_stance z, middle coefficient: +6 mm at mid SS
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK_FALSE(r.pass);
+  const host_sim::GaitCheckItem& pos = item(r, "plan base position");
+  CHECK_FALSE(pos.pass());
+  CHECK(pos.where == "base z");
+}
+
+TEST(GaitChecker, DetectsACorruptedSwingHeightCoefficient) {
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  t->alpha_ss[6][3] -= 0.02;  // p̄_com − p_swing z, middle coefficient: swing sole 6 mm higher
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK_FALSE(r.pass);
+  const host_sim::GaitCheckItem& h = item(r, "swing height max");
+  CHECK_FALSE(h.pass());
+  CHECK(h.margin() < item(baseline(gaits::kGaitSteppingSimple), "swing height max").margin() - 3e-3);
+}

@@ -61,9 +61,9 @@ std::string GaitSettings::hash() const {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%.17g %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
-                "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
+                "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
                 vx_mps, ds_intervals, ss_intervals, ss_duration_s, ds_duration_lo_s, ds_duration_hi_s, friction_mu,
-                torsion_arm_m, min_clearance_mid_m, min_clearance_quarter_m, max_swing_height_m, step_width_lo_m,
+                torsion_arm_m, min_clearance_mid_m, min_clearance_quarter_m, max_swing_height_m, swing_height_node_margin_m, step_width_lo_m,
                 step_width_hi_m, pelvis_z_lo_m, pelvis_z_hi_m, roll_max_rad, pitch_lo_rad, pitch_hi_rad, yaw_max_rad,
                 hip_yaw_max_rad, swing_yaw_max_rad, kp, kd, torque_weight, max_base_speed_mps, max_base_rate_radps,
                 max_passive_rate_radps, max_acceleration);
@@ -336,12 +336,14 @@ void GaitProblem<kKind>::build() {
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
     outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
     friction(v, 0);
-    const int sw = n.add_rows(2, 0.0, st.max_swing_height_m, "swing k" + std::to_string(k));
+    const int sw = n.add_rows(2, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;
     const int N = st.ss_intervals;
     if (2 * k == N) n.g_lo[sw] = st.min_clearance_mid_m;
-    if (4 * k == N || 4 * k == 3 * N) n.g_lo[sw] = st.min_clearance_quarter_m;
+    // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
+    // not a node, and an exact test would silently drop the bound; found by gait-check).
+    if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
     n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 2), nv));
     if (k == 0) {
       const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0, "ss y0");

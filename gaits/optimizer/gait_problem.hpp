@@ -39,7 +39,9 @@ namespace gaits::opt {
 // Named bounds and their sources.
 struct GaitSettings {
   double vx_mps = 0.0;              // commanded average forward velocity over the step (0: in place)
-  int ds_intervals = 4;
+  // DS 8 intervals (3.75–10 ms): with 4, the closed loop through the baked Bézier pulled on the
+  // lifting foot with −31 N at lift-off (build/host/gait-check), with 8 −1.9 N.
+  int ds_intervals = 8;
   int ss_intervals = 10;
   double ss_duration_s = 0.40;      // gait-design-facts: SS 0.40 s fixed (cassie_opt, C-FROST, dairlib)
   double ds_duration_lo_s = 0.03;   // gait-design-facts: DS free in [0.03, 0.08] s
@@ -49,10 +51,14 @@ struct GaitSettings {
   double min_clearance_mid_m = 0.10;    // swing sole height at mid-step (facts: ≥ 0.12 at N/2 for walking)
   double min_clearance_quarter_m = 0.04;  // facts: ≥ 0.04 at N/4 and 3N/4
   double max_swing_height_m = 0.18;  // facts: swing foot height [0, 0.18] m
+  // The collocation enforces bounds at the nodes only; between nodes the swing sole rose 4 mm
+  // above them (build/host/gait-check at 0.25 ms), so the node bound is lowered by this margin and
+  // the checker checks the physical bound everywhere.
+  double swing_height_node_margin_m = 0.01;
   double step_width_lo_m = 0.18;     // facts: step width [0.18, 0.28] m at the first node
   double step_width_hi_m = 0.30;     // facts give 0.28; 0.30 admits the table's hip spacing 0.27 + margin
-  double pelvis_z_lo_m = 0.75;       // facts give [0.80, 0.88] for walking; relaxed for cold starts
-  double pelvis_z_hi_m = 1.05;
+  double pelvis_z_lo_m = 0.80;       // facts give [0.80, 0.88] for walking; 0.95 admits the standing
+  double pelvis_z_hi_m = 0.95;       // height region (with 1.05 the optimum sat at the bound, knees straight)
   double roll_max_rad = 0.05;        // facts: roll ±0.05 rad
   double pitch_lo_rad = -0.05;       // facts: pitch [0, 0.1]; −0.05 margin
   double pitch_hi_rad = 0.10;

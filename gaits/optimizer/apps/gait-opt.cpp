@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
     else if (a == "--table" && i + 1 < argc) table = argv[++i];
     else if (a == "--symbol" && i + 1 < argc) symbol = argv[++i];
     else if (a == "--vx" && i + 1 < argc) settings.vx_mps = std::atof(argv[++i]);
+    else if (a == "--pelvis-z" && i + 2 < argc) {
+      settings.pelvis_z_lo_m = std::atof(argv[++i]);
+      settings.pelvis_z_hi_m = std::atof(argv[++i]);
+    }
     else if (a == "--exact-hessian") options.exact_hessian = true;
     else if (a == "--seed-simple") seed_simple = true;
     else if (a == "--quiet") options.print_level = 0;
@@ -34,7 +38,8 @@ int main(int argc, char** argv) {
     else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--exact-hessian] [--seed-simple] [--quiet]\n"
+      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI] [--exact-hessian]\n"
+                   "          [--seed-simple] [--quiet]\n"
                    "          [--check] [--max-iter N] [--ds N] [--ss N] [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }

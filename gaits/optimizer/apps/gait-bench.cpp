@@ -5,6 +5,7 @@
 // (i7-6820HQ). One process, one thread: the figures are single-core.
 //   build/host/gait-bench [--out build/bench/gaits.txt]
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "gaits/optimizer/gait_solve.hpp"
@@ -45,9 +46,18 @@ int main(int argc, char** argv) {
   SolverOptions options;
   options.print_level = 0;
   GaitSettings settings;
+  // CPU seconds of this process next to the wall times: on a shared machine wall time includes
+  // waiting for the core, CPU time does not.
+  double cpu_s[3];
+  std::clock_t c0 = std::clock();
   const GaitSolution simple = solve_gait(CassieModelKind::kSimple, settings, options);
+  cpu_s[0] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  c0 = std::clock();
   const GaitSolution full = solve_gait(CassieModelKind::kFull, settings, options);
+  cpu_s[1] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  c0 = std::clock();
   const GaitSolution seeded = solve_gait(CassieModelKind::kFull, settings, options, &simple);
+  cpu_s[2] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC + cpu_s[0];
 
   std::string report;
   report += "# make bench-gaits: Table 1 of the paper (FROST + IPOPT/ma57, i7-6820HQ) next to this optimizer\n";
@@ -62,6 +72,10 @@ int main(int argc, char** argv) {
   both.eval_seconds += simple.eval_seconds;
   report += row("full (seeded by simple)", kPaper[1], both, simple.total_seconds + seeded.total_seconds,
                 simple.iterations + seeded.iterations) + "\n";
+  char cpu[200];
+  std::snprintf(cpu, sizeof cpu, "# CPU seconds of this process: simple %.2f, full %.2f, full seeded (incl. simple) %.2f\n",
+                cpu_s[0], cpu_s[1], cpu_s[2]);
+  report += cpu;
   report += "# goals (issue 6): simple <= 1 s, full <= 10 s total\n";
   std::fputs(report.c_str(), stdout);
   if (std::FILE* f = std::fopen(out.c_str(), "w")) {

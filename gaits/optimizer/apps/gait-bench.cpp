@@ -85,5 +85,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;
   }
-  return simple.optimal && full.optimal && seeded.optimal ? 0 : 1;
+  // Exit status: the two cold solves (what Table 1 compares); the seeded run is information.
+  return simple.optimal && full.optimal ? 0 : 1;
 }

@@ -1,15 +1,22 @@
 // gait-library: solve the periodic step on a grid of forward speeds and bake the firmware's gait
 // library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
 //   build/host/gait-library [--model simple|full] [--vx-min -0.4] [--vx-max 0.8] [--vx-step 0.2]
-//                           [--out gaits/gait_library_table.cpp] [--max-iter N] [--no-fallback]
+//                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--no-fallback]
 //                           [--cold] [--dry-run] [--verbose]
 //
 // vx = 0 is solved from the cold (standing) guess; the grid is then walked outward in both
 // directions, each speed warm-started from its solved neighbour. If a speed does not converge,
 // in this order: (1) bridge — solve the halfway speed from the neighbour, then the speed from the
-// halfway solution; (2) more iterations — 3 × max_iter from the best solution available. The table
+// halfway solution; (2) more iterations — 2 × max_iter from the best solution available. The table
 // is written only if every grid speed is optimal (exit 1 otherwise). --cold solves every speed
 // from the cold guess instead (to measure what the warm start buys); --dry-run writes nothing.
+//
+// Measured on the full model (L-BFGS, 20 pairs; 2 shared cores): vx = 0 cold 357 iterations,
+// 35–53 s. vx = 0.2 cold: 1000 iterations, violation 1.1 (far from feasible). vx = 0.2 warm from
+// 0: 1000 iterations stop at violation 8.7e-4; the 0.1 bridge from 0 at 7.8e-6 (both not
+// optimal); with 3000 allowed it is optimal after 2035 iterations (≈ 250–330 s). Starting IPOPT's
+// barrier at mu_init 1e-4 with bound_push/bound_frac 1e-6 for the warm solves (through an
+// ipopt.opt file) took 2245 iterations, so it is not used. Hence max_iter 3000 by default.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,8 +73,8 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
     GaitSolution s = solve_at(run, vx, nullptr, it, "cold", rep.seconds);
     rep.route = "cold";
     if (s.optimal || !fallback) return s;
-    GaitSolution m = solve_at(run, vx, &s, 3 * it, "more iterations (warm)", rep.seconds);
-    rep.route = "cold, then " + std::to_string(3 * it) + " iterations from it";
+    GaitSolution m = solve_at(run, vx, &s, 2 * it, "more iterations (warm)", rep.seconds);
+    rep.route = "cold, then " + std::to_string(2 * it) + " iterations from it";
     return m;
   }
   const std::string from = fmt("%+.3f", neighbour->vx_mps);
@@ -83,8 +90,8 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
     rep.route = "warm from " + from + " failed; via " + fmt("%+.3f", mid);
     if (t.optimal) return t;
   }
-  GaitSolution m = solve_at(run, vx, best, 3 * it, (std::to_string(3 * it) + " iterations").c_str(), rep.seconds);
-  rep.route = "warm failed; " + std::to_string(3 * it) + " iterations from " + fmt("%+.3f", best->vx_mps);
+  GaitSolution m = solve_at(run, vx, best, 2 * it, (std::to_string(2 * it) + " iterations").c_str(), rep.seconds);
+  rep.route = "warm failed; " + std::to_string(2 * it) + " iterations from " + fmt("%+.3f", best->vx_mps);
   return m;
 }
 
@@ -97,6 +104,9 @@ int main(int argc, char** argv) {
   Run run{CassieModelKind::kFull, GaitSettings{}, SolverOptions{}};
   run.options.exact_hessian = false;  // L-BFGS: what converges today
   run.options.print_level = 0;
+  // Measured (full model, vx 0 → 0.2 warm): 2035 iterations to optimal; at IPOPT's default 1000
+  // the solve stops at violation 8.7e-4 (and a 0.1 bridge at 7.8e-6). Cold, vx = 0 takes 357.
+  run.options.max_iter = 3000;
   std::string command = "build/host/gait-library";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

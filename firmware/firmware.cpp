@@ -7,6 +7,7 @@
 #include "firmware/firmware_config.hpp"
 #include "firmware/sensor_validation.hpp"
 #include "firmware/text_format.hpp"
+#include "gaits/gait_library.hpp"
 #include "gaits/gait_tables.hpp"
 #include "hal/hal.hpp"
 
@@ -200,6 +201,13 @@ void firmware_report() {
         .text(" model, DS ").fixed(g->ds_duration_s, 3).text(" s + SS ").fixed(g->ss_duration_s, 3).text(" s, ")
         .uint(static_cast<uint32_t>(g->num_ds_nodes + g->num_ss_nodes)).text(" nodes, ").text(g->solver_status)
         .text(" after ").uint(static_cast<uint32_t>(g->iterations)).text(" iterations\n");
+    hal::console_write(line.c_str());
+  }
+  const gaits::GaitLibrary& lib = gaits::kGaitLibrary;
+  if (lib.num_entries > 0) {
+    line.clear();
+    line.text("gait library: ").uint(static_cast<uint32_t>(lib.num_entries)).text(" entries, v_x ")
+        .fixed(lib.entries[0].vx_mps, 2).text(" .. ").fixed(lib.entries[lib.num_entries - 1].vx_mps, 2).text(" m/s\n");
     hal::console_write(line.c_str());
   }
 }

@@ -159,11 +159,15 @@ TEST(GaitChecker, DetectsACorruptedComHeightCoefficient) {
 }
 
 TEST(GaitChecker, DetectsACorruptedSwingHeightCoefficient) {
+  // Lower p̄_com − p_swing z's middle coefficient so that the swing sole rises 5 mm beyond the
+  // baseline's margin to the height bound: at mid-SS the coefficient weighs b_{3,6}(½) = 20/64.
+  const double base_margin = item(baseline(gaits::kGaitSteppingSimple), "swing height max").margin();
+  CHECK(base_margin > 0.0);
   auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
-  t->alpha_ss[6][3] -= 0.02;  // p̄_com − p_swing z, middle coefficient: swing sole 6 mm higher
+  t->alpha_ss[6][3] -= (base_margin + 0.005) / (20.0 / 64.0);
   const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
   CHECK_FALSE(r.pass);
   const host_sim::GaitCheckItem& h = item(r, "swing height max");
   CHECK_FALSE(h.pass());
-  CHECK(h.margin() < item(baseline(gaits::kGaitSteppingSimple), "swing height max").margin() - 3e-3);
+  CHECK(h.margin() < base_margin - 3e-3);
 }

@@ -114,7 +114,7 @@ constexpr TaskSpec kTasks[] = {
 };
 constexpr int kTaskCount = static_cast<int>(sizeof kTasks / sizeof kTasks[0]);
 
-Scheduler g_scheduler(kTasks, kTaskCount, firmware_config().scheduler, hal::now_us, on_task_overrun_fault);
+Scheduler g_scheduler(kTasks, kTaskCount, firmware_config().scheduler, hal::task_clock_us, on_task_overrun_fault);
 
 }  // namespace
 

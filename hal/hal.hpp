@@ -35,6 +35,13 @@ void write_command(const CommandFrame& command);
 // Monotonic microseconds, wrapping at 2^32 (71.6 min): compare with elapsed_us(), never with <.
 uint32_t now_us();
 
+// The microsecond clock the scheduler times task runs with (budgets, overruns, worst cases).
+// now_us() on the target, the host simulation and replay; on the UDP backend the calling thread's
+// CPU time, because a non-real-time host that preempts the process (other processes on a loaded
+// machine) has not made the task itself run long — a missed wall-clock deadline shows up instead
+// as stale frames, which the supervisor guards (stale_limit_ticks).
+uint32_t task_clock_us();
+
 // Blocks until the next base tick.
 void wait_next_tick();
 

@@ -55,6 +55,8 @@ uint32_t now_us() {
   return static_cast<uint32_t>(static_cast<uint64_t>(std::llround(g_sim->time_s() * 1e6)));
 }
 
+uint32_t task_clock_us() { return now_us(); }
+
 void wait_next_tick() {
   if (!g_sim) return;
   g_sim->step(g_pending_command, g_out);

@@ -101,6 +101,12 @@ int64_t monotonic_ns() {
   return static_cast<int64_t>(t.tv_sec) * kNsPerS + t.tv_nsec;
 }
 
+int64_t thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<int64_t>(t.tv_sec) * kNsPerS + t.tv_nsec;
+}
+
 void sleep_until_ns(int64_t deadline_ns) {
   timespec deadline{};
   deadline.tv_sec = static_cast<time_t>(deadline_ns / kNsPerS);

@@ -50,6 +50,9 @@ bool wait_readable(int fd, int64_t timeout_ns);
 // CLOCK_MONOTONIC in nanoseconds.
 int64_t monotonic_ns();
 
+// CLOCK_THREAD_CPUTIME_ID in nanoseconds: CPU time the calling thread has used.
+int64_t thread_cpu_ns();
+
 // Sleeps until the absolute CLOCK_MONOTONIC time `deadline_ns` (clock_nanosleep, TIMER_ABSTIME:
 // absolute deadlines do not accumulate drift). Returns early only on a signal.
 void sleep_until_ns(int64_t deadline_ns);

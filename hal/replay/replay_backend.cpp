@@ -51,6 +51,7 @@ void write_command(const CommandFrame& command) {
 }
 
 uint32_t now_us() { return g_now_us; }
+uint32_t task_clock_us() { return g_now_us; }
 
 void wait_next_tick() {
   // Lockstep: the next tick starts at the next period boundary, or immediately if the previous

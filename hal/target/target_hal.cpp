@@ -64,6 +64,8 @@ uint32_t now_us() {
   return ticks * kTickPeriod_us + (kCountsPerTick - 1 - count) / kCountsPerUs;
 }
 
+uint32_t task_clock_us() { return now_us(); }
+
 void wait_next_tick() {
   while (g_systick_ticks == g_ticks_consumed) asm volatile("wfi");
   const uint32_t now = g_systick_ticks;

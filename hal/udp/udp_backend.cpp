@@ -205,6 +205,8 @@ void write_command(const CommandFrame& command) {
 
 uint32_t now_us() { return static_cast<uint32_t>(static_cast<uint64_t>(posix_udp::monotonic_ns()) / 1000U); }
 
+uint32_t task_clock_us() { return static_cast<uint32_t>(static_cast<uint64_t>(posix_udp::thread_cpu_ns()) / 1000U); }
+
 void wait_next_tick() {
   if (g_fd < 0) return;
   if (!g_command_since_last_tick) {

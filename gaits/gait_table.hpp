@@ -11,14 +11,17 @@
 //   SS outputs (kSsOutputs): p̄_com − p_stance (x, y, z) [m], stance hip yaw [rad],
 //                            p̄_com − p_swing (x, y, z) [m], swing hip yaw [rad], swing sole pitch
 //                            (sine of the sole line's inclination, z of its unit heel→toe axis),
-// with p̄_com = p_WB + R_WB [0, 0, −0.125]ᵀ (world axes) and the spring deflections zeroed.
+// with p̄_com = p_WB + R_WB [0, 0, −0.125]ᵀ (world axes), evaluated on the undeflected leg: spring
+// deflections zeroed and the tarsus at its rigid value θ_t = c − θ_k (c: the simple model's Γ_s
+// constant, dynamics::CassieConstraintGeometry::knee_plus_tarsus_rad), so that the outputs are
+// functions of the pelvis pose and the motor angles only and the springs stay passive.
 //
 // The nominal trajectory is stored at the collocation nodes (DS nodes first, then SS nodes; the
 // last DS node and the first SS node are the same instant): the optimizer's coordinates x = [p_WB
 // (3) m; roll, pitch, yaw (ZYX, R_WB = Rz Ry Rx) rad; leg joints in the model's order, left leg
 // first], their rates, the joint-side motor torques, the ground reaction forces, the centre of mass
 // and the spring deflections. `bounds` are the constraint bounds the gait was solved with, so the
-// independent checker (tests/gaits/test_gait_check.cpp) re-checks them from the table alone.
+// independent checker (host_sim/gait_check/) re-checks them from the table alone.
 #include "gaits/bezier.hpp"
 
 namespace gaits {

@@ -140,7 +140,9 @@ struct Relabel {
 // roll, pelvis pitch (both feet hold their yaw, so the two hip yaws would be nearly dependent; roll
 // and pitch complete the pelvis pose, the 6 DOF of the simple model in DS).
 
-// y^a, ẏ^a, ÿ^a at (x, ẋ, ẍ), with spring deflections (and their rates) zeroed (paper Sec. II-C).
+// y^a, ẏ^a, ÿ^a at (x, ẋ, ẍ) of the undeflected leg: spring deflections (and their rates) zeroed
+// and the tarsus rigidly tied to the knee (paper Sec. II-C: "controlling the undeflected Cartesian
+// positions of the legs", so the compliance stays in the passive dynamics).
 // Stance leg = left (the NLP's SS domain is left stance). Positions in world axes [m]; foot pitch
 // is the sine of the sole line's inclination d_z, the quantity held at zero by the contact rows.
 template <typename S, CassieModelKind kKind, bool kSingleSupport>
@@ -166,6 +168,16 @@ void gait_outputs(const GaitModel<kKind>& gm, const S* x, const S* xd, const S* 
     a.template segment<1>(kH0).setZero();
     a.template segment<1>(kS1).setZero();
     a.template segment<1>(kH1).setZero();
+    // The undeflected leg also has the rigid tarsus θ_t = c − θ_k (the simple model's Γ_s): the
+    // measured tarsus carries the heel spring's deflection through the achilles loop, and with it
+    // in the outputs the zero dynamics of the full model are unstable (the heel spring diverges with
+    // a ~3 ms time constant in single support: measured with build/host/gait-check, docs/gaits.md).
+    for (int side = 0; side < 2; ++side) {
+      const int ik = GM::leg_index(side, cassie::kKnee), it = GM::leg_index(side, cassie::kTarsus);
+      q(it + 1) = S(gm.geometry.knee_plus_tarsus_rad[side]) - q(ik + 1);
+      v(it) = -v(ik);
+      a(it) = -a(ik);
+    }
   }
   dynamics::TreeKinematics<S, B> kin;
   dynamics::compute_kinematics(gm.model, q, v, kin);

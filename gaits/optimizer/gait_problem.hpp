@@ -39,9 +39,12 @@ namespace gaits::opt {
 // Named bounds and their sources.
 struct GaitSettings {
   double vx_mps = 0.0;              // commanded average forward velocity over the step (0: in place)
-  // DS 8 intervals (3.75–10 ms): with 4, the closed loop through the baked Bézier pulled on the
-  // lifting foot with −31 N at lift-off (build/host/gait-check), with 8 −1.9 N.
-  int ds_intervals = 8;
+  // DS 16 intervals (1.9–5 ms), measured with build/host/gait-check: with 4 the closed loop through
+  // the baked Bézier pulled on the lifting foot with −31 N at T_ds, with 8 −1.9 N (simple model;
+  // with the lift as the event f_z = 0 a ZMP excess of 0.04 N·m remained); with 16 the simple
+  // gait passes every check. The full model's springs need the finer DS grid more (8: the right
+  // sole unloaded 4.8 ms early, slipping by 18 N; 16: 2.4 ms, 3.7 N).
+  int ds_intervals = 16;
   int ss_intervals = 10;
   double ss_duration_s = 0.40;      // gait-design-facts: SS 0.40 s fixed (cassie_opt, C-FROST, dairlib)
   double ds_duration_lo_s = 0.03;   // gait-design-facts: DS free in [0.03, 0.08] s

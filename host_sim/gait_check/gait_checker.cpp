@@ -234,9 +234,10 @@ struct Checker {
     for (int i = 6; i < kNv; ++i) xd[i] = v(i);
   }
 
-  // Outputs y, their Jacobian J_y (ẏ = J_y v) and drift J̇_y v of one domain, evaluated with the
-  // spring deflections and rates zeroed (table prose): kin0 is the kinematics of (q₀, v₀), and
-  // the spring columns of J_y are zeroed so that the springs' own accelerations do not enter.
+  // Outputs y, their Jacobian J_y (ẏ = J_y v) and drift J̇_y v of one domain, evaluated on the
+  // undeflected leg (table prose): kin0 is the kinematics of (q₀, v₀) with the springs zeroed and
+  // the tarsus rigid, and the spring and tarsus columns of J_y are zeroed so that their own
+  // accelerations do not enter.
   // Stance/swing points are the foot frame origins (the point gaits/gait_table.hpp calls p_stance,
   // p_swing: the optimizer's foot body origin); the COM proxy is p̄_com.
   template <int kOut>
@@ -258,6 +259,12 @@ struct Checker {
       v0.template segment<1>(kH0).setZero();
       v0.template segment<1>(kS1).setZero();
       v0.template segment<1>(kH1).setZero();
+      // Rigid tarsus θ_t = c − θ_k (gaits/gait_table.hpp: the undeflected leg).
+      for (int side = 0; side < 2; ++side) {
+        const int ik = v_index(side, cassie::kKnee), it = v_index(side, cassie::kTarsus);
+        q0(it + 1) = geometry.knee_plus_tarsus_rad[side] - q0(ik + 1);
+        v0(it) = -v0(ik);
+      }
     }
     if (dynamics::compute_kinematics(model, q0, v0, kin0) != dynamics::KinematicsStatus::kOk) return false;
     Eigen::Matrix<double, 3, kNv> Jl, Ja, Jl_c, Ja_c;
@@ -324,6 +331,9 @@ struct Checker {
       for (int side = 0; side < 2; ++side) {
         Jy.col(v_index(side, cassie::kShin)).setZero();
         Jy.col(v_index(side, cassie::kHeelSpring)).setZero();
+        // ∂θ_t/∂θ_k = −1: the tarsus column moves onto the knee (θ̈_t = −θ̈_k, no extra bias).
+        Jy.col(v_index(side, cassie::kKnee)) -= Jy.col(v_index(side, cassie::kTarsus));
+        Jy.col(v_index(side, cassie::kTarsus)).setZero();
       }
     }
     for (int o = 0; o < kOut; ++o) yd[o] = Jy.row(o).dot(v0);
@@ -561,23 +571,87 @@ struct Checker {
     }
   }
 
-  // RK4 over one domain from t0 for `steps` steps of dt; checks at the start of every step and at
-  // the end. Node k of the domain is compared at step k · steps_per_interval.
+  // One classical RK4 step of length dt from (q, v) at time t, s1 the evaluation at its start; the
+  // quaternion is integrated in R⁴ and renormalised.
   template <CassieDomain kDom, int kOut>
-  GaitCheckStatus integrate(VecQ& q, VecV& v, const Domain& dom, int steps, int first_node, int num_nodes) {
+  GaitCheckStatus rk4_step(VecQ& q, VecV& v, double t, double dt, const Domain& dom,
+                           const Sample<dynamics::cassie_domain_rows(kDom)>& s1) {
     constexpr int kNc = dynamics::cassie_domain_rows(kDom);
+    Sample<kNc> s2, s3, s4;
+    VecQ qd1, qd2, qd3, qd4, qs;
+    VecV vs;
+    configuration_rate(q, v, qd1);
+    auto stage = [&](const VecQ& dq, const Sample<kNc>& prev, double step, Sample<kNc>& out, VecQ& qd_out) {
+      qs = q + step * dq;
+      normalize_quaternion(qs);
+      vs = v + step * prev.vdot;
+      const GaitCheckStatus ss = evaluate<kDom, kOut>(qs, vs, t + step, dom, out);
+      configuration_rate(qs, vs, qd_out);
+      return ss;
+    };
+    GaitCheckStatus st;
+    if ((st = stage(qd1, s1, 0.5 * dt, s2, qd2)) != GaitCheckStatus::kOk ||
+        (st = stage(qd2, s2, 0.5 * dt, s3, qd3)) != GaitCheckStatus::kOk ||
+        (st = stage(qd3, s3, dt, s4, qd4)) != GaitCheckStatus::kOk) {
+      return st;
+    }
+    q += (dt / 6.0) * (qd1 + 2.0 * qd2 + 2.0 * qd3 + qd4);
+    v += (dt / 6.0) * (s1.vdot + 2.0 * s2.vdot + 2.0 * s3.vdot + s4.vdot);
+    normalize_quaternion(q);
+    return GaitCheckStatus::kOk;
+  }
+
+  // RK4 over one domain from dom.t0_s for `steps` steps of dt; checks at the start of every step
+  // and at the end. Node k of the domain is compared at step k · steps_per_interval.
+  // DS ends at the lift event (paper Sec. II-B: lift is state dependent): when the right sole's
+  // normal force reaches zero before T_ds the robot lifts the foot there, the crossing is located
+  // by bisection of the step that crossed (kLiftBisections halvings, ~1e-8 of a step) and DS ends
+  // there; *t_end_s is where the domain ended.
+  template <CassieDomain kDom, int kOut>
+  GaitCheckStatus integrate(VecQ& q, VecV& v, const Domain& dom, int steps, int first_node, int num_nodes,
+                            double* t_end_s) {
+    constexpr int kNc = dynamics::cassie_domain_rows(kDom);
+    constexpr bool kLiftGuard = kDom == CassieDomain::kDoubleSupport;
+    constexpr int kLiftRow = dynamics::kFootContactRows + 2;  // right f_z
+    constexpr int kLiftBisections = 28;
     const int num_feet = kDom == CassieDomain::kDoubleSupport ? 2 : 1;
     const double dt = dom.duration_s / steps;
     const int per_node = (num_nodes > 1 && steps % (num_nodes - 1) == 0) ? steps / (num_nodes - 1) : 0;
-    Sample<kNc> s1, s2, s3, s4;
-    VecQ qd1, qd2, qd3, qd4, qs;
-    VecV vs;
+    Sample<kNc> s1, s_prev;
+    VecQ q_prev = q;
+    VecV v_prev = v;
+    *t_end_s = dom.t0_s;
     for (int n = 0; n <= steps; ++n) {
-      const double t = dom.t0_s + n * dt;
+      double t = dom.t0_s + n * dt;
       GaitCheckStatus st = evaluate<kDom, kOut>(q, v, t, dom, s1);
       if (st != GaitCheckStatus::kOk) {
         report.failure_time_s = t;
         return st;
+      }
+      bool lifted = false;
+      if (kLiftGuard && n > 0 && s1.lambda(kLiftRow) < 0.0 && s_prev.lambda(kLiftRow) >= 0.0) {
+        // The force crossed zero during the last step: bisect its length h ∈ (0, dt].
+        double lo = 0.0, hi = dt;
+        for (int b = 0; b < kLiftBisections; ++b) {
+          const double mid = 0.5 * (lo + hi);
+          q = q_prev;
+          v = v_prev;
+          if ((st = rk4_step<kDom, kOut>(q, v, t - dt, mid, dom, s_prev)) != GaitCheckStatus::kOk ||
+              (st = evaluate<kDom, kOut>(q, v, t - dt + mid, dom, s1)) != GaitCheckStatus::kOk) {
+            report.failure_time_s = t - dt + mid;
+            return st;
+          }
+          (s1.lambda(kLiftRow) < 0.0 ? hi : lo) = mid;
+        }
+        q = q_prev;
+        v = v_prev;
+        if ((st = rk4_step<kDom, kOut>(q, v, t - dt, lo, dom, s_prev)) != GaitCheckStatus::kOk ||
+            (st = evaluate<kDom, kOut>(q, v, t - dt + lo, dom, s1)) != GaitCheckStatus::kOk) {
+          report.failure_time_s = t - dt + lo;
+          return st;
+        }
+        t = t - dt + lo;
+        lifted = true;
       }
       check_contacts(s1.lambda.data(), num_feet, t);
       check_state(q, s1.u, t);
@@ -606,31 +680,22 @@ struct Checker {
             clear_exact[c].where = "right sole";
           }
         }
-      } else if (n == steps) {
-        lift_force_N = s1.lambda(dynamics::kFootContactRows + 2);
+      } else if (n == steps || lifted) {
+        lift_force_N = s1.lambda(kLiftRow);
       }
-      if (per_node > 0 && n % per_node == 0) compare_node(first_node + n / per_node, q, v, s1.u, s1.lambda.data(), num_feet);
-      if (n == steps) break;
+      if (!lifted && per_node > 0 && n % per_node == 0) {
+        compare_node(first_node + n / per_node, q, v, s1.u, s1.lambda.data(), num_feet);
+      }
+      *t_end_s = t;
+      if (n == steps || lifted) break;
       ++report.steps;
-      // Classical RK4 on (q, v); the quaternion is integrated in R⁴ and renormalised.
-      configuration_rate(q, v, qd1);
-      auto stage = [&](const VecQ& dq, const Sample<kNc>& prev, double step, Sample<kNc>& out, VecQ& qd_out) {
-        qs = q + step * dq;
-        normalize_quaternion(qs);
-        vs = v + step * prev.vdot;
-        const GaitCheckStatus ss = evaluate<kDom, kOut>(qs, vs, t + step, dom, out);
-        configuration_rate(qs, vs, qd_out);
-        return ss;
-      };
-      if ((st = stage(qd1, s1, 0.5 * dt, s2, qd2)) != GaitCheckStatus::kOk ||
-          (st = stage(qd2, s2, 0.5 * dt, s3, qd3)) != GaitCheckStatus::kOk ||
-          (st = stage(qd3, s3, dt, s4, qd4)) != GaitCheckStatus::kOk) {
+      q_prev = q;
+      v_prev = v;
+      s_prev = s1;
+      if ((st = rk4_step<kDom, kOut>(q, v, t, dt, dom, s1)) != GaitCheckStatus::kOk) {
         report.failure_time_s = t;
         return st;
       }
-      q += (dt / 6.0) * (qd1 + 2.0 * qd2 + 2.0 * qd3 + qd4);
-      v += (dt / 6.0) * (s1.vdot + 2.0 * s2.vdot + 2.0 * s3.vdot + s4.vdot);
-      normalize_quaternion(q);
     }
     return GaitCheckStatus::kOk;
   }
@@ -710,22 +775,29 @@ struct Checker {
       }
       for (int r = 0; r < kNcDs; ++r) gamma_target[r] = r < kNcDs - 2 ? hc.gamma(r) : 0.0;
     }
-    const double T = table.ds_duration_s + table.ss_duration_s;
+    const double T = table.ds_duration_s + table.ss_duration_s;  // the planned step
     const Domain ds{false, gaits::kDsOutputs, table.alpha_ds, table.ds_duration_s, 0.0};
-    const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, table.ds_duration_s};
     const int ds_steps = steps_for(table.ds_duration_s, nds - 1, config.step_s);
     const int ss_steps = steps_for(table.ss_duration_s, nss - 1, config.step_s);
     report.ds_step_s = table.ds_duration_s / ds_steps;
     report.ss_step_s = table.ss_duration_s / ss_steps;
-    GaitCheckStatus st = integrate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, ds, ds_steps, 0, nds);
+    double t_lift = table.ds_duration_s, t_end = T;  // t_end: where SS ended (unused beyond)
+    GaitCheckStatus st = integrate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, ds, ds_steps, 0, nds, &t_lift);
+    // SS starts at the lift, its phase clock with it (the SS outputs run for T_ss from there).
+    const double lift_early_s = table.ds_duration_s - t_lift;
+    const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, t_lift};
     if (st == GaitCheckStatus::kOk) {
-      st = integrate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, ss, ss_steps, nds, nss);
+      st = integrate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, ss, ss_steps, nds, nss, &t_end);
     }
     report.status = st;
+    report.lift_time_s = t_lift;
     // The step's constraint margins up to where the integration stopped (all of it if it did not).
     add_constraint_items();
-    add_value("constraint", "integration reached", "s", "", st == GaitCheckStatus::kOk ? T : report.failure_time_s, T,
-              false, report.failure_time_s);
+    add_value("constraint", "lift before plan", "s (T_ds - t_lift)", "right foot", lift_early_s, config.lift_early_tol_s,
+              true, t_lift);
+    // In the planned clock (SS shifted by the early lift).
+    const double reached = st == GaitCheckStatus::kOk ? T : report.failure_time_s + (report.failure_time_s >= t_lift ? lift_early_s : 0.0);
+    add_value("constraint", "integration reached", "s", "", reached, T, false, report.failure_time_s);
     if (st != GaitCheckStatus::kOk) return;
 
     // Touchdown: right sole height before the impact, then the inelastic impact into DS.
@@ -765,8 +837,7 @@ struct Checker {
 
     add_value("constraint", "impact normal impulse", "N s", "right foot", impulse(dynamics::kFootContactRows + 2), 0.0,
               false, T);
-    add_value("info", "lift force (right f_z at DS end)", "N", "right foot", lift_force_N, 0.0, true,
-              table.ds_duration_s, true);
+    add_value("info", "lift force (right f_z at lift)", "N", "right foot", lift_force_N, 0.0, true, t_lift, true);
 
     add_value("periodicity", "touchdown sole height", "m (|z|)", "right sole", std::fabs(touchdown_z),
               config.touchdown_height_tol_m, true, T);

@@ -5,15 +5,18 @@
 // Nothing of gaits/optimizer/ is included: its NLP functors are what this checks.
 //
 // One step, integrated with classical RK4 at a fixed step (the table's node instants fall on steps):
-//   DS  (both soles held)   t ∈ [0, T_ds]          10 motors, 6 outputs
-//   SS  (left sole held)    t ∈ [T_ds, T_ds+T_ss]  9 motors (left toe unpowered), 9 outputs
+//   DS  (both soles held)   t ∈ [0, t_lift]             10 motors, 6 outputs
+//   SS  (left sole held)    t ∈ [t_lift, t_lift + T_ss]  9 motors (left toe unpowered), 9 outputs
+// with t_lift = T_ds unless the right sole's normal force reaches zero earlier: the lift is the
+// state-dependent event f_z = 0 (paper Sec. II-B), so the foot is never pulled on the ground;
+// how early it lifts is itself checked. SS outputs run on their own clock from t_lift.
 //   right-foot impact (perfectly inelastic, into DS), left/right relabelling → compared with node 0.
 // At each instant the controller solves for (v̇, u, λ) from
 //   D(q) v̇ + h(q, v) − F_s(q, v) = B u + J_cᵀ λ               (paper eq. eom)
 //   J_c v̇ + J̇_c v = −2 ω_b J_c v − ω_b² (Γ − Γ*)             (holonomic, mild Baumgarte)
 //   J_y v̇ + J̇_y v = B̈_α − k_d (ẏ − Ḃ_α) − k_p (y − B_α)       (output dynamics, paper eq. fcl)
 // with J_c the domain's rows of dynamics::cassie_domain_constraints (sole contacts and the loop
-// rows) and y the domain's outputs of gaits/gait_table.hpp (springs zeroed). In SS the system is
+// rows) and y the domain's outputs of gaits/gait_table.hpp (undeflected leg). In SS the system is
 // square; in DS u is the torque closest to the table's (linearly interpolated between nodes) that
 // satisfies the 6 output rows (equality-constrained least squares).
 //
@@ -47,14 +50,14 @@ struct GaitCheckConfig {
   double torque_limit_scale = 1.0;      // × cassie::joint_torque_limit_Nm (negative tests)
   double clearance_window = 0.1;        // ± fraction of SS around 1/4, 1/2, 3/4 for the clearances
   // Tolerances. The NLP enforces its constraints only at the collocation nodes (trapezoidal rule,
-  // DS 4 intervals, SS 10 intervals of 40 ms); between nodes and in closed loop the executed motion
+  // DS 16 intervals, SS 10 intervals of 40 ms); between nodes and in closed loop the executed motion
   // differs by the collocation error, O(h²): per coordinate ≈ T h²/12 · max|x⃛| over the step
   // (h = 40 ms, T ≈ 0.45 s: 6e-5 s³ × |x⃛|, i.e. ~3 mm or 3e-3 rad for |x⃛| ~ 50 /s³ of the swing
   // leg), and for rates the same with x⁗ (~0.05–0.1 rad/s). In SS 9 outputs fix 9 of the 12 free
   // coordinates of the left-stance robot; the rest (pelvis roll/pitch/yaw about the stance foot,
   // the zero dynamics) are not corrected and carry that error to the end of the step.
-  // Measured on kGaitSteppingSimple (the table of this commit's working tree, DS 80 ms): positions 1.6 mm, angles 0.018 rad, base rate
-  // 0.13 rad/s, joint rates 0.25 rad/s, COM height 0.9 mm.
+  // Measured on kGaitSteppingSimple (DS 16 intervals of 1.9 ms): positions 0.8 mm, angles
+  // 0.0185 rad, base rates 0.044 rad/s, joint rates 0.13 rad/s, COM height 0.8 mm (plan).
   double contact_force_tol_N = 1.0;         // f_z ≥ −1 N, friction/ZMP/torsion excess ≤ 1 N (× arm):
                                             // 0.3 % of body weight, the NLP's force residual scale
   double swing_ground_tol_m = 1e-3;         // swing sole z ≥ −1 mm: lift-off/touchdown instants sit
@@ -66,6 +69,9 @@ struct GaitCheckConfig {
                                             // correction the walking controller makes every step
   double periodic_lin_vel_tol_mps = 5e-2;   // 5 cm/s: 10 % of the swing-foot speed scale
   double periodic_rate_tol_radps = 0.5;     // joint rates reach ~5 rad/s in swing: 10 %
+  double lift_early_tol_s = 2.5e-3;         // the right sole may unload before T_ds (the lift is
+                                            // the event f_z = 0): up to half the 5 ms hold of the
+                                            // firmware's contact classifier, which cannot see less
   double touchdown_height_tol_m = 5e-3;     // the impact is applied at T_ss wherever the sole is
   double plan_pos_tol_m = 5e-3;             // as the periodicity tolerances (same error source)
   double plan_angle_tol_rad = 2e-2;
@@ -95,6 +101,7 @@ struct GaitCheckReport {
   double failure_time_s = -1.0;  // where the integration stopped, if status ≠ kOk
   bool pass = false;
   int steps = 0;
+  double lift_time_s = -1.0;     // where DS ended: T_ds, or earlier at the lift event f_z = 0
   double ds_step_s = 0.0, ss_step_s = 0.0;
   std::vector<GaitCheckItem> items;
   // The item named `name` (nullptr if absent).

@@ -105,19 +105,40 @@ TEST(GaitChecker, ReportsABadTable) {
   CHECK_FALSE(r.pass);
 }
 
-// The baked tables must pass. Both fail today (a finding reported to the lead, see the report of
-// issue 6 deliverable 3): the simple table pulls on the ground at lift (right f_z −31 N at the end
-// of DS) and overshoots max_swing_height between nodes (0.184 m > 0.18 m); the full table's
-// springs leave the plan within 7.5 ms of DS and its SS controller diverges. Enable when a
-// regenerated table passes `build/host/gait-check`.
-IGNORE_TEST(GaitChecker, PassesTheBakedSimpleTable) {
+// The baked tables must pass (issue 6 acceptance). The simple table does (DS 16 intervals, the lift
+// as the event f_z = 0). The full table does not yet: its right sole unloads 2.4 ms before T_ds,
+// slipping by 3.7 N over the friction pyramid on the way, and in SS the unresolved spring modes
+// (SS nodes 40 ms apart, modes of 20–60 Hz) carry the executed motion 5 cm / 2 rad/s of pelvis
+// pitch off the plan (build/host/gait-check; docs/gaits.md). Enable when a regenerated full
+// table passes.
+TEST(GaitChecker, PassesTheBakedSimpleTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingSimple);
   CHECK_TEXT(r.pass, failing_items(r).c_str());
+  // The lift event falls on the plan's: the optimizer's last DS node has the right f_z = 0.
+  DOUBLES_EQUAL(gaits::kGaitSteppingSimple.ds_duration_s, r.lift_time_s, 1e-4);
+  DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
 }
 
 IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingFull);
   CHECK_TEXT(r.pass, failing_items(r).c_str());
+}
+
+// The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.01 rad further forward
+// in DS (the interior Bézier coefficients, so DS still meets SS) unloads the right foot early;
+// the checker lifts it there (f_z = 0 to the bisection's precision, never a pull on the ground)
+// and reports how early (measured: 4 ms).
+TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  for (int c = 1; c + 1 < gaits::kBezierCoefficients; ++c) t->alpha_ds[5][c] += 0.01;
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK(r.status == host_sim::GaitCheckStatus::kOk);
+  CHECK_FALSE(r.pass);
+  const host_sim::GaitCheckItem& early = item(r, "lift before plan");
+  CHECK_FALSE(early.pass());
+  DOUBLES_EQUAL(t->ds_duration_s - r.lift_time_s, early.value, 1e-12);
+  CHECK(early.value > 3e-3 && early.value < 5e-3);
+  DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
 }
 
 // Negative tests on the simple table (the one that integrates to the end). Each perturbation must

@@ -2,18 +2,13 @@
 
 #include <cstdio>
 
+#include "gaits/optimizer/cpp_array_writer.hpp"
+
 #include "gaits/gait_library.hpp"
 
 namespace gaits::opt {
 
 namespace {
-
-// 17 significant digits: the baked coefficients are the solver's doubles bit for bit.
-void numbers(std::FILE* f, const double* v, int n) {
-  std::fputc('{', f);
-  for (int i = 0; i < n; ++i) std::fprintf(f, "%s%.17g", i == 0 ? "" : ", ", v[i]);
-  std::fputc('}', f);
-}
 
 bool consistent(const std::vector<GaitSolution>& s, const std::vector<LibraryEntryReport>& r) {
   if (s.empty() || s.size() != r.size() || s.size() > static_cast<size_t>(kMaxGaitLibraryEntries)) return false;
@@ -62,13 +57,13 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
                  g.ss_duration_s);
     for (int o = 0; o < kDsOutputs; ++o) {
       std::fprintf(f, "         ");
-      numbers(f, &g.alpha_ds[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
+      write_cpp_array(f, &g.alpha_ds[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
       std::fprintf(f, ",\n");
     }
     std::fprintf(f, "     },\n     {\n");
     for (int o = 0; o < kSsOutputs; ++o) {
       std::fprintf(f, "         ");
-      numbers(f, &g.alpha_ss[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
+      write_cpp_array(f, &g.alpha_ss[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
       std::fprintf(f, ",\n");
     }
     std::fprintf(f, "     }},\n");

@@ -2,19 +2,9 @@
 
 #include <cstdio>
 
+#include "gaits/optimizer/cpp_array_writer.hpp"
+
 namespace gaits::opt {
-
-namespace {
-
-// Every number with 17 significant digits: the baked table reproduces the solver's doubles bit for
-// bit, so the checker sees exactly what IPOPT returned.
-void numbers(std::FILE* f, const double* v, int n) {
-  std::fputc('{', f);
-  for (int i = 0; i < n; ++i) std::fprintf(f, "%s%.17g", i == 0 ? "" : ", ", v[i]);
-  std::fputc('}', f);
-}
-
-}  // namespace
 
 bool write_gait_table(const GaitSolution& s, const std::string& symbol, const std::string& path) {
   const int nodes = s.ds_nodes + s.ss_nodes;
@@ -36,7 +26,7 @@ bool write_gait_table(const GaitSolution& s, const std::string& symbol, const st
     std::fprintf(f, "    {\n");
     for (int o = 0; o < outputs; ++o) {
       std::fprintf(f, "        ");
-      numbers(f, &a[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
+      write_cpp_array(f, &a[static_cast<size_t>(o * kBezierCoefficients)], kBezierCoefficients);
       std::fprintf(f, ",\n");
     }
     std::fprintf(f, "    },\n");
@@ -50,19 +40,19 @@ bool write_gait_table(const GaitSolution& s, const std::string& symbol, const st
                         : s.ds_duration_s + s.ss_duration_s * (k - s.ds_nodes) / (s.ss_nodes - 1);
     const size_t kk = static_cast<size_t>(k);
     std::fprintf(f, "        {%.17g,\n         ", t);
-    numbers(f, &s.x[kk * static_cast<size_t>(s.nv)], s.nv);
+    write_cpp_array(f, &s.x[kk * static_cast<size_t>(s.nv)], s.nv);
     std::fprintf(f, ",\n         ");
-    numbers(f, &s.xd[kk * static_cast<size_t>(s.nv)], s.nv);
+    write_cpp_array(f, &s.xd[kk * static_cast<size_t>(s.nv)], s.nv);
     std::fprintf(f, ",\n         ");
-    numbers(f, &s.u[kk * kGaitMotors], kGaitMotors);
+    write_cpp_array(f, &s.u[kk * kGaitMotors], kGaitMotors);
     std::fprintf(f, ",\n         ");
-    numbers(f, &s.grf[kk * 6], 3);
+    write_cpp_array(f, &s.grf[kk * 6], 3);
     std::fprintf(f, ", ");
-    numbers(f, &s.grf[kk * 6 + 3], 3);
+    write_cpp_array(f, &s.grf[kk * 6 + 3], 3);
     std::fprintf(f, ", ");
-    numbers(f, &s.com[kk * 3], 3);
+    write_cpp_array(f, &s.com[kk * 3], 3);
     std::fprintf(f, ", ");
-    numbers(f, &s.springs[kk * 4], 4);
+    write_cpp_array(f, &s.springs[kk * 4], 4);
     std::fprintf(f, "},\n");
   }
   std::fprintf(f, "    },\n");

@@ -67,6 +67,10 @@ std::string GaitSettings::hash() const {
                 step_width_hi_m, pelvis_z_lo_m, pelvis_z_hi_m, roll_max_rad, pitch_lo_rad, pitch_hi_rad, yaw_max_rad,
                 hip_yaw_max_rad, swing_yaw_max_rad, kp, kd, torque_weight, max_base_speed_mps, max_base_rate_radps,
                 max_passive_rate_radps, max_acceleration);
+  if (lift_unload_N != 0.0 || lift_friction_mu != friction_mu) {  // appended so older hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " %.17g %.17g", lift_unload_N, lift_friction_mu);
+  }
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {
     h ^= static_cast<unsigned char>(*p);
@@ -255,9 +259,8 @@ void GaitProblem<kKind>::build() {
   };
   // Friction pyramid, ZMP and torsion rows of one stance foot (λ rows f..f+4), all ≤ 0.
   const double half_sole = half_sole_length_m();
-  auto friction = [&](const NodeVars& v, int foot_row) {
+  auto friction = [&](const NodeVars& v, int foot_row, double mu) {
     const int r = n.add_rows(8, -kInf, 0.0, "friction", 1.0 / kForceScale);
-    const double mu = st.friction_mu;
     // columns: fx fy fz Mpitch Myaw
     std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
                              0, 0, -half_sole, 1, 0,  0, 0, -half_sole, -1, 0,
@@ -293,8 +296,9 @@ void GaitProblem<kKind>::build() {
     n.add_block(ad(OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kDsOutputs), 2 * nv));
     outputs_alpha(out, kDsOutputs, alpha_ds, t_ds, 0, s);
-    friction(v, 0);
-    friction(v, 5);
+    friction(v, 0, st.friction_mu);
+    friction(v, 5, st.lift_friction_mu);
+    n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
     if (k == 0) {
       const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
       n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
@@ -335,7 +339,7 @@ void GaitProblem<kKind>::build() {
     n.add_block(ad(OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
     outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
-    friction(v, 0);
+    friction(v, 0, st.friction_mu);
     const int sw = n.add_rows(2, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;

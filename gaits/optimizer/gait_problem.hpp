@@ -43,13 +43,22 @@ struct GaitSettings {
   // the baked Bézier pulled on the lifting foot with −31 N at T_ds, with 8 −1.9 N (simple model;
   // with the lift as the event f_z = 0 a ZMP excess of 0.04 N·m remained); with 16 the simple
   // gait passes every check. The full model's springs need the finer DS grid more (8: the right
-  // sole unloaded 4.8 ms early, slipping by 18 N; 16: 2.4 ms, 3.7 N).
+  // sole unloaded 4.8 ms early, |f_x| − μ f_z 19 N before it; 16: 2.4 ms, 4.7 N).
   int ds_intervals = 16;
   int ss_intervals = 10;
   double ss_duration_s = 0.40;      // gait-design-facts: SS 0.40 s fixed (cassie_opt, C-FROST, dairlib)
   double ds_duration_lo_s = 0.03;   // gait-design-facts: DS free in [0.03, 0.08] s
   double ds_duration_hi_s = 0.08;
   double friction_mu = 0.6;         // gait-design-facts: μ 0.6 pyramid (cassie_opt, C-FROST)
+  // Lift margins (off by default; gait-opt --lift UNLOAD_N MU). The lift is the event f_z = 0 of
+  // the trailing (right) sole; the optimum lets f_z reach zero tangentially at T_ds (1.5 N one
+  // node before) with f_x on the pyramid's edge, so in closed loop the full model's foot unloads
+  // 2.4 ms early (build/host/gait-check). With margins the lifting sole unloads at least linearly,
+  // f_z(t_k) ≥ lift_unload_N (1 − k/N) at DS node k, inside a narrower pyramid (lift_friction_mu).
+  // Measured (full, 60 N and 0.45): 987 instead of 542 iterations, lift 1.3 ms early, the SS
+  // ringing it excites unchanged (docs/gaits.md), hence not the default.
+  double lift_unload_N = 0.0;
+  double lift_friction_mu = 0.6;
   double torsion_arm_m = 0.04;      // |M_z| ≤ 0.04 m · f_z (conservative; a quarter sole length)
   double min_clearance_mid_m = 0.10;    // swing sole height at mid-step (facts: ≥ 0.12 at N/2 for walking)
   double min_clearance_quarter_m = 0.04;  // facts: ≥ 0.04 at N/4 and 3N/4

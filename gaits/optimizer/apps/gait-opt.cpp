@@ -36,11 +36,16 @@ int main(int argc, char** argv) {
     }
     else if (a == "--max-iter" && i + 1 < argc) options.max_iter = std::atoi(argv[++i]);
     else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
+    else if (a == "--lift" && i + 2 < argc) {
+      settings.lift_unload_N = std::atof(argv[++i]);
+      settings.lift_friction_mu = std::atof(argv[++i]);
+    }
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI] [--exact-hessian]\n"
                    "          [--seed-simple] [--quiet]\n"
-                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--table FILE --symbol NAME]\n", argv[0]);
+                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU]\n"
+                   "          [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }
   }

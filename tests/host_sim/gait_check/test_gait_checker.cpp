@@ -106,10 +106,10 @@ TEST(GaitChecker, ReportsABadTable) {
 }
 
 // The baked tables must pass (issue 6 acceptance). The simple table does (DS 16 intervals, the lift
-// as the event f_z = 0). The full table does not yet: its right sole unloads 2.4 ms before T_ds,
-// slipping by 3.7 N over the friction pyramid on the way, and in SS the unresolved spring modes
-// (SS nodes 40 ms apart, modes of 20–60 Hz) carry the executed motion 5 cm / 2 rad/s of pelvis
-// pitch off the plan (build/host/gait-check; docs/gaits.md). Enable when a regenerated full
+// as the event f_z = 0). The full table does not yet: its right sole unloads 2.4 ms before T_ds
+// (|f_x| − μ f_z 4.7 N on the way), and the early lift excites an 8 Hz pelvis-pitch mode on the
+// stance springs that carries the executed motion ±0.05 rad / ±2 rad/s off the plan
+// (build/host/gait-check; docs/gaits.md "What the checker found"). Enable when a regenerated full
 // table passes.
 TEST(GaitChecker, PassesTheBakedSimpleTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingSimple);

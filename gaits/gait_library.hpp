@@ -8,6 +8,12 @@
 // gaits/gait_library_table.cpp and checked in. A full GaitTable (18432 B with its nominal node
 // trajectory) is what the checker and the figures need; an entry here is 872 bytes.
 //
+// STALE: the checked-in gaits/gait_library_table.cpp was solved before the outputs moved to the
+// undeflected leg (rigid tarsus, gaits/gait_table.hpp) and with DS 4 intervals; its coefficients
+// belong to the old output definition and must not drive a controller until `make gaits`
+// regenerates them (the warm-started solves now take 2358–2868 iterations per speed, 7–16 min
+// each on this machine: docs/gaits.md).
+//
 // Lateral speed: the one-step orbit is closed through the mirroring relabelling (which negates y),
 // so the average lateral velocity over two steps is zero by construction; every entry has
 // vy_mps = 0. A lateral grid needs a two-step (left and right stance) formulation.

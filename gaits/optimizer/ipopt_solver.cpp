@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gaits/optimizer/active_rank.hpp"
+
 namespace gaits::opt {
 
 namespace {
@@ -210,6 +212,10 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   if (!result.z.empty()) result.max_violation = max_violation(nlp, result.z);
   if (!result.z.empty() && o.print_level > 0 && (!result.optimal || result.max_violation > o.constr_viol_tol)) {
     print_worst_rows(nlp, result.z, 15);
+  }
+  if (o.rank_report && !result.z.empty()) {
+    // Active within 1e-6 (relative), rank cut at 1e-9 of the largest pivot.
+    print_active_rank(active_constraint_rank(nlp, result.z, 1e-6, 1e-9), 40);
   }
   return result;
 }

@@ -24,6 +24,7 @@ struct SolverOptions {
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;
   std::string output_file;  // optional IPOPT log
+  bool rank_report = false;  // after the solve: rank of the active constraints (active_rank.hpp)
 };
 
 struct SolveResult {

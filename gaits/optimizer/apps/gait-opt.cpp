@@ -1,6 +1,8 @@
 // gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
 //   build/host/gait-opt --model simple|full [--vx V] [--exact-hessian] [--seed-simple]
 //                       [--table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple]
+// --rank prints the numerical rank of the active constraints at the solution and the dependent
+// rows (gaits/optimizer/active_rank.hpp).
 // --check runs IPOPT's derivative checker at the initial point (first order; second order too with
 // --exact-hessian) and no iterations.
 #include <cstdio>
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
     else if (a == "--exact-hessian") options.exact_hessian = true;
     else if (a == "--seed-simple") seed_simple = true;
     else if (a == "--quiet") options.print_level = 0;
+    else if (a == "--rank") options.rank_report = true;
     else if (a == "--check") {
       options.derivative_test = true;
       options.max_iter = 0;
@@ -44,7 +47,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI] [--exact-hessian]\n"
                    "          [--seed-simple] [--quiet]\n"
-                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU]\n"
+                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
                    "          [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }

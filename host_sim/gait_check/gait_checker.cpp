@@ -606,7 +606,7 @@ struct Checker {
   // DS ends at the lift event (paper Sec. II-B: lift is state dependent): when the right sole's
   // normal force reaches zero before T_ds the robot lifts the foot there, the crossing is located
   // by bisection of the step that crossed (kLiftBisections halvings, ~1e-8 of a step) and DS ends
-  // there; *t_end_s is where the domain ended.
+  // there; *t_end_s (if not null) is where the domain ended.
   template <CassieDomain kDom, int kOut>
   GaitCheckStatus integrate(VecQ& q, VecV& v, const Domain& dom, int steps, int first_node, int num_nodes,
                             double* t_end_s) {
@@ -620,7 +620,7 @@ struct Checker {
     Sample<kNc> s1, s_prev;
     VecQ q_prev = q;
     VecV v_prev = v;
-    *t_end_s = dom.t0_s;
+    if (t_end_s != nullptr) *t_end_s = dom.t0_s;
     for (int n = 0; n <= steps; ++n) {
       double t = dom.t0_s + n * dt;
       GaitCheckStatus st = evaluate<kDom, kOut>(q, v, t, dom, s1);
@@ -686,7 +686,7 @@ struct Checker {
       if (!lifted && per_node > 0 && n % per_node == 0) {
         compare_node(first_node + n / per_node, q, v, s1.u, s1.lambda.data(), num_feet);
       }
-      *t_end_s = t;
+      if (t_end_s != nullptr) *t_end_s = t;
       if (n == steps || lifted) break;
       ++report.steps;
       q_prev = q;
@@ -781,13 +781,13 @@ struct Checker {
     const int ss_steps = steps_for(table.ss_duration_s, nss - 1, config.step_s);
     report.ds_step_s = table.ds_duration_s / ds_steps;
     report.ss_step_s = table.ss_duration_s / ss_steps;
-    double t_lift = table.ds_duration_s, t_end = T;  // t_end: where SS ended (unused beyond)
+    double t_lift = table.ds_duration_s;
     GaitCheckStatus st = integrate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, ds, ds_steps, 0, nds, &t_lift);
     // SS starts at the lift, its phase clock with it (the SS outputs run for T_ss from there).
     const double lift_early_s = table.ds_duration_s - t_lift;
     const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, t_lift};
     if (st == GaitCheckStatus::kOk) {
-      st = integrate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, ss, ss_steps, nds, nss, &t_end);
+      st = integrate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, ss, ss_steps, nds, nss, nullptr);
     }
     report.status = st;
     report.lift_time_s = t_lift;
@@ -795,8 +795,9 @@ struct Checker {
     add_constraint_items();
     add_value("constraint", "lift before plan", "s (T_ds - t_lift)", "right foot", lift_early_s, config.lift_early_tol_s,
               true, t_lift);
-    // In the planned clock (SS shifted by the early lift).
-    const double reached = st == GaitCheckStatus::kOk ? T : report.failure_time_s + (report.failure_time_s >= t_lift ? lift_early_s : 0.0);
+    // In the planned clock (SS runs lift_early_s ahead of it).
+    const double shift = report.failure_time_s >= t_lift ? lift_early_s : 0.0;
+    const double reached = st == GaitCheckStatus::kOk ? T : report.failure_time_s + shift;
     add_value("constraint", "integration reached", "s", "", reached, T, false, report.failure_time_s);
     if (st != GaitCheckStatus::kOk) return;
 

@@ -259,8 +259,8 @@ void GaitProblem<kKind>::build() {
   };
   // Friction pyramid, ZMP and torsion rows of one stance foot (λ rows f..f+4), all ≤ 0.
   const double half_sole = half_sole_length_m();
-  auto friction = [&](const NodeVars& v, int foot_row, double mu) {
-    const int r = n.add_rows(8, -kInf, 0.0, "friction", 1.0 / kForceScale);
+  auto friction = [&](const NodeVars& v, int foot_row, double mu, const std::string& where) {
+    const int r = n.add_rows(8, -kInf, 0.0, "friction " + where, 1.0 / kForceScale);
     // columns: fx fy fz Mpitch Myaw
     std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
                              0, 0, -half_sole, 1, 0,  0, 0, -half_sole, -1, 0,
@@ -273,8 +273,8 @@ void GaitProblem<kKind>::build() {
       n.add_block(ad(f, cat({{t_var}, range(alpha + o * kBezierCoefficients, kBezierCoefficients)}), {row + o}, 1));
     }
   };
-  auto collocation = [&](const NodeVars& a, const NodeVars& b, int t_var, int intervals) {
-    const int r = n.add_rows(2 * nv, 0.0, 0.0, "collocation");
+  auto collocation = [&](const NodeVars& a, const NodeVars& b, int t_var, int intervals, const std::string& where) {
+    const int r = n.add_rows(2 * nv, 0.0, 0.0, "collocation " + where);
     const double inv_2n = 0.5 / intervals;
     for (int i = 0; i < nv; ++i) {
       n.add_block(ad(CollocationFunctor{inv_2n}, {t_var, a.x + i, b.x + i, a.xd + i, b.xd + i}, {r + i}, 1));
@@ -296,8 +296,8 @@ void GaitProblem<kKind>::build() {
     n.add_block(ad(OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kDsOutputs), 2 * nv));
     outputs_alpha(out, kDsOutputs, alpha_ds, t_ds, 0, s);
-    friction(v, 0, st.friction_mu);
-    friction(v, 5, st.lift_friction_mu);
+    friction(v, 0, st.friction_mu, "ds k" + std::to_string(k) + " left");
+    friction(v, 5, st.lift_friction_mu, "ds k" + std::to_string(k) + " right");
     n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
     if (k == 0) {
       const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
@@ -311,7 +311,7 @@ void GaitProblem<kKind>::build() {
       outputs_alpha(ys, kDsOutputs, alpha_ds, t_ds, 1, 0.0);
       outputs_alpha(ys + kDsOutputs, kDsOutputs, alpha_ds, t_ds, 2, 0.0);
     }
-    if (k > 0) collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals);
+    if (k > 0) collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals, "ds k" + std::to_string(k));
   }
   // Lift: identity map, DS end = SS start.
   for (int part = 0; part < 2; ++part) {
@@ -339,7 +339,7 @@ void GaitProblem<kKind>::build() {
     n.add_block(ad(OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd},
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
     outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
-    friction(v, 0, st.friction_mu);
+    friction(v, 0, st.friction_mu, "ss k" + std::to_string(k) + " left");
     const int sw = n.add_rows(2, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;
@@ -356,7 +356,7 @@ void GaitProblem<kKind>::build() {
       outputs_alpha(ys, kSsOutputs, alpha_ss, t_ss, 1, 0.0);
       outputs_alpha(ys + kSsOutputs, kSsOutputs, alpha_ss, t_ss, 2, 0.0);
     }
-    if (k > 0) collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals);
+    if (k > 0) collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals, "ss k" + std::to_string(k));
   }
   // Impact and relabelling back to the first DS node.
   {

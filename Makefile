@@ -93,7 +93,9 @@ GAIT_OPT_APPS     := $(patsubst gaits/optimizer/apps/%.cpp,$(BUILD)/host/%,$(GAI
 TEST_SUPPORT_SRCS := $(call find_cpp,tests/support)
 # Closed-loop suites run the firmware on the in-process MuJoCo backend: their own binary.
 SIM_TEST_SRCS  := $(call find_cpp,tests/integration tests/hal/host)
-UNIT_TEST_SRCS := $(filter-out tests/support/% tests/target/% tests/integration/% tests/hal/host/%,\
+# The optimizer's unit tests link IPOPT (host-only): their own binary too.
+GAIT_OPT_TEST_SRCS := $(call find_cpp,tests/gaits/optimizer)
+UNIT_TEST_SRCS := $(filter-out tests/support/% tests/target/% tests/integration/% tests/hal/host/% tests/gaits/optimizer/%,\
                     $(call find_cpp,tests))
 
 obj = $(patsubst %.cpp,$(BUILD)/$(1)/obj/%.o,$(2))
@@ -120,6 +122,7 @@ $(call write_list,$(1)_host_sim,$(HOST_SIM_LIB_SRCS))
 $(call write_list,$(1)_gait_optimizer,$(GAIT_OPT_LIB_SRCS))
 $(call write_list,$(1)_unit_tests,$(UNIT_TEST_SRCS))
 $(call write_list,$(1)_sim_tests,$(SIM_TEST_SRCS))
+$(call write_list,$(1)_gait_opt_tests,$(GAIT_OPT_TEST_SRCS))
 $(BUILD)/$(1)/lib/libcassie_core.a: $(call obj,$(1),$(CORE_SRCS)) $(call list_file,$(1)_core)
 $(BUILD)/$(1)/lib/libhost_sim.a: $(call obj,$(1),$(HOST_SIM_LIB_SRCS)) $(call list_file,$(1)_host_sim)
 $(BUILD)/$(1)/lib/libgait_optimizer.a: $(call obj,$(1),$(GAIT_OPT_LIB_SRCS)) $(call list_file,$(1)_gait_optimizer)
@@ -141,7 +144,13 @@ $(BUILD)/$(1)/tests/sim_tests: $(call obj,$(1),$(SIM_TEST_SRCS) $(TEST_SUPPORT_S
 	@mkdir -p $$(@D)
 	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_SIM_LIBS) -Wl,--end-group $(MUJOCO_LIBS) $(CPPUTEST_LIBS)
 
-$(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests)
+$(1)_GAIT_OPT_LIBS := $(BUILD)/$(1)/lib/libgait_optimizer.a $(BUILD)/$(1)/lib/libcassie_core.a
+$(BUILD)/$(1)/tests/gait_opt_tests: $(call obj,$(1),$(GAIT_OPT_TEST_SRCS) $(TEST_SUPPORT_SRCS)) $$($(1)_GAIT_OPT_LIBS) $(call list_file,$(1)_gait_opt_tests)
+	@mkdir -p $$(@D)
+	$$(L)$$(CXX) $$(VARIANT_LDFLAGS_$(1)) -o $$@ $$(filter %.o,$$^) -Wl,--start-group $$($(1)_GAIT_OPT_LIBS) -Wl,--end-group $(IPOPT_LIBS) $(CPPUTEST_LIBS)
+
+$(1)_TEST_BINS := $(BUILD)/$(1)/tests/unit_tests $(if $(SIM_TEST_SRCS),$(BUILD)/$(1)/tests/sim_tests) \
+                  $(if $(GAIT_OPT_TEST_SRCS),$(BUILD)/$(1)/tests/gait_opt_tests)
 endef
 $(eval $(call host_variant,host))
 $(eval $(call host_variant,asan))

@@ -56,17 +56,16 @@ ActiveRankReport active_constraint_rank(const BlockNlp& nlp, const std::vector<d
   const Eigen::VectorXd diag = qr.matrixQR().diagonal().cwiseAbs();
   r.largest_pivot = diag.size() > 0 ? diag(0) : 0.0;
   const auto& perm = qr.colsPermutation().indices();
-  for (int i = r.rank; i < std::min(m, n); ++i) r.dependent.push_back(labels[static_cast<size_t>(perm(i))]);
+  for (int i = r.rank; i < m; ++i) r.dependent.push_back(labels[static_cast<size_t>(perm(i))]);
   for (int i = std::max(0, r.rank - 5); i < std::min<int>(static_cast<int>(diag.size()), r.rank + 5); ++i) {
     r.smallest_pivots.push_back(diag(i));
   }
-  if (m > n) r.dependent.push_back("(and " + std::to_string(m - n) + " active items beyond the variable count)");
   return r;
 }
 
 void print_active_rank(const ActiveRankReport& r, int max_labels) {
-  std::printf("active constraints: %d of %d variables' worth, numerical rank %d (deficiency %d)\n", r.num_active,
-              r.num_vars, r.rank, std::min(r.num_active, r.num_vars) - r.rank);
+  std::printf("active constraints: %d (variables %d), numerical rank %d: %d dependent\n", r.num_active, r.num_vars,
+              r.rank, r.num_active - r.rank);
   std::printf("  pivots around the cut (largest %.3e):", r.largest_pivot);
   for (double p : r.smallest_pivots) std::printf(" %.2e", p);
   std::printf("\n");

@@ -18,7 +18,7 @@ struct ActiveRankReport {
   int num_vars = 0;
   int num_active = 0;  // active rows + active variable bounds
   int rank = 0;
-  std::vector<std::string> dependent;  // labels of the columns beyond the rank (pivot order)
+  std::vector<std::string> dependent;  // labels of the num_active − rank items beyond the rank (pivot order)
   std::vector<double> smallest_pivots;  // |R_ii| around the rank cut, largest first
   double largest_pivot = 0.0;
 };

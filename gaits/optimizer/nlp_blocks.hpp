@@ -24,7 +24,8 @@
 // central differences of the AD gradient g(z) = J_b(z)ᵀ μ_b:
 //     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
 // whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative — exact for IPOPT's purposes. The
-// symmetric pairs within the nonlinear set are averaged. (Measured against nested AD in the tests.)
+// symmetric pairs within the nonlinear set are averaged. (Not covered by a test: only the first-
+// order derivatives are checked, by IPOPT's derivative checker in `make gait-selftest`.)
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 #include <algorithm>

@@ -16,18 +16,19 @@ check() {  # name, condition (0 = pass)
   if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "PASS $1"; else failed=$((failed + 1)); echo "FAIL $1"; fi
 }
 
+# Independent runs, two at a time (2-core CI machine): the checks, then the two solves.
+for model in simple full; do "$opt" --model "$model" --check --ds 2 --ss 3 > "check_$model.log" 2>&1 & done
+wait
 for model in simple full; do
-  "$opt" --model "$model" --check --ds 2 --ss 3 > "check_$model.log" 2>&1
   grep -q "No errors detected by derivative checker" "check_$model.log"
   ok=$?
   [ $ok -eq 0 ] || grep -E "^\*|error" "check_$model.log" | head -n 20
   check "derivative checker, $model model (DS 2, SS 3)" $ok
 done
 
-for run in 1 2; do
-  "$opt" --model simple --quiet > "solve_$run.log" 2>&1
-  tail -n 1 "solve_$run.log"
-done
+for run in 1 2; do "$opt" --model simple --quiet > "solve_$run.log" 2>&1 & done
+wait
+for run in 1 2; do tail -n 1 "solve_$run.log"; done
 f1=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_1.log)
 f2=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_2.log)
 [ -n "$f1" ] && [ "$f1" = "$f2" ]

@@ -469,7 +469,11 @@ struct Checker {
   Worst clear_window[3] = {Worst(false), Worst(false), Worst(false)};
   Worst clear_exact[3] = {Worst(false), Worst(false), Worst(false)};
   double clear_exact_dist[3] = {1e9, 1e9, 1e9};
-  Worst plan_pos{true}, plan_ang{true}, plan_joint{true}, plan_lin_vel{true}, plan_rate{true}, plan_joint_rate{true};
+  // The worst deviations of a state (x, ẋ) from a reference node, per kind of coordinate.
+  struct StateWorst {
+    Worst pos{true}, ang{true}, joint{true}, lin_vel{true}, rate{true}, joint_rate{true};
+  };
+  StateWorst plan;
   Worst plan_com{true}, plan_spring{true}, plan_torque{true}, plan_force{true};
   Worst node0_torque{true}, node0_force{true};  // the controller at the table's own node 0
   double lift_force_N = 0.0;
@@ -528,27 +532,32 @@ struct Checker {
     return mz / m;
   }
 
+  // Deviation of (x, ẋ) from node `ref` at time t into `w` (base angles wrapped to ±π).
+  void compare_state(const double* x, const double* xd, const gaits::GaitNode& ref, double t, StateWorst& w) const {
+    const char* axis[3] = {"x", "y", "z"};
+    const char* angle[3] = {"roll", "pitch", "yaw"};
+    for (int i = 0; i < 3; ++i) {
+      w.pos.update(std::fabs(x[i] - ref.x[i]), t, "base ", axis[i]);
+      w.lin_vel.update(std::fabs(xd[i] - ref.xd[i]), t, "base ", axis[i]);
+      w.ang.update(std::fabs(wrap_angle(x[3 + i] - ref.x[3 + i])), t, "base ", angle[i]);
+      w.rate.update(std::fabs(xd[3 + i] - ref.xd[3 + i]), t, "base ", angle[i]);
+    }
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJ; ++j) {
+        const int i = v_index(side, j);
+        w.joint.update(std::fabs(x[i] - ref.x[i]), t, side_name(side), kJointNames[full_joint[j]]);
+        w.joint_rate.update(std::fabs(xd[i] - ref.xd[i]), t, side_name(side), kJointNames[full_joint[j]]);
+      }
+    }
+  }
+
   // Planned versus executed at node k (executed state q, v and torques u, sole forces lambda).
   void compare_node(int k, const VecQ& q, const VecV& v, const VecU& u, const double* lambda, int num_feet) {
     const gaits::GaitNode& n = table.nodes[k];
     double x[kNv], xd[kNv];
     model_to_table(q, v, x, xd);
     const double t = n.t_s;
-    for (int i = 0; i < 3; ++i) {
-      const char* axis[3] = {"x", "y", "z"};
-      plan_pos.update(std::fabs(x[i] - n.x[i]), t, "base ", axis[i]);
-      plan_lin_vel.update(std::fabs(xd[i] - n.xd[i]), t, "base ", axis[i]);
-      const char* angle[3] = {"roll", "pitch", "yaw"};
-      plan_ang.update(std::fabs(wrap_angle(x[3 + i] - n.x[3 + i])), t, "base ", angle[i]);
-      plan_rate.update(std::fabs(xd[3 + i] - n.xd[3 + i]), t, "base ", angle[i]);
-    }
-    for (int side = 0; side < 2; ++side) {
-      for (int j = 0; j < kJ; ++j) {
-        const int i = v_index(side, j);
-        plan_joint.update(std::fabs(x[i] - n.x[i]), t, side_name(side), kJointNames[full_joint[j]]);
-        plan_joint_rate.update(std::fabs(xd[i] - n.xd[i]), t, side_name(side), kJointNames[full_joint[j]]);
-      }
-    }
+    compare_state(x, xd, n, t, plan);
     plan_com.update(std::fabs(total_com_z(q) - n.p_com_W_m[2]), t, "", "");
     if constexpr (kFull) {
       const int sj[4][2] = {{0, cassie::kShin}, {0, cassie::kHeelSpring}, {1, cassie::kShin}, {1, cassie::kHeelSpring}};
@@ -818,23 +827,8 @@ struct Checker {
     relabel_coordinates(x, px, kNv);
     relabel_coordinates(xd, pxd, kNv);
     px[0] -= table.vx_mps * T;  // the pelvis advances v_x T per step (table gauge: x = 0 at node 0)
-    const gaits::GaitNode& n0 = table.nodes[0];
-    Worst per_pos(true), per_ang(true), per_joint(true), per_lin(true), per_rate(true), per_joint_rate(true);
-    const char* axis[3] = {"x", "y", "z"};
-    const char* angle[3] = {"roll", "pitch", "yaw"};
-    for (int i = 0; i < 3; ++i) {
-      per_pos.update(std::fabs(px[i] - n0.x[i]), T, "base ", axis[i]);
-      per_lin.update(std::fabs(pxd[i] - n0.xd[i]), T, "base ", axis[i]);
-      per_ang.update(std::fabs(wrap_angle(px[3 + i] - n0.x[3 + i])), T, "base ", angle[i]);
-      per_rate.update(std::fabs(pxd[3 + i] - n0.xd[3 + i]), T, "base ", angle[i]);
-    }
-    for (int side = 0; side < 2; ++side) {
-      for (int j = 0; j < kJ; ++j) {
-        const int i = v_index(side, j);
-        per_joint.update(std::fabs(px[i] - n0.x[i]), T, side_name(side), kJointNames[full_joint[j]]);
-        per_joint_rate.update(std::fabs(pxd[i] - n0.xd[i]), T, side_name(side), kJointNames[full_joint[j]]);
-      }
-    }
+    StateWorst per;
+    compare_state(px, pxd, table.nodes[0], T, per);
 
     add_value("constraint", "impact normal impulse", "N s", "right foot", impulse(dynamics::kFootContactRows + 2), 0.0,
               false, T);
@@ -842,19 +836,19 @@ struct Checker {
 
     add_value("periodicity", "touchdown sole height", "m (|z|)", "right sole", std::fabs(touchdown_z),
               config.touchdown_height_tol_m, true, T);
-    add("periodicity", "periodic base position", "m", per_pos, config.periodic_pos_tol_m);
-    add("periodicity", "periodic base angles", "rad", per_ang, config.periodic_angle_tol_rad);
-    add("periodicity", "periodic joint angles", "rad", per_joint, config.periodic_angle_tol_rad);
-    add("periodicity", "periodic base velocity", "m/s", per_lin, config.periodic_lin_vel_tol_mps);
-    add("periodicity", "periodic base rates", "rad/s", per_rate, config.periodic_rate_tol_radps);
-    add("periodicity", "periodic joint rates", "rad/s", per_joint_rate, config.periodic_rate_tol_radps);
+    add("periodicity", "periodic base position", "m", per.pos, config.periodic_pos_tol_m);
+    add("periodicity", "periodic base angles", "rad", per.ang, config.periodic_angle_tol_rad);
+    add("periodicity", "periodic joint angles", "rad", per.joint, config.periodic_angle_tol_rad);
+    add("periodicity", "periodic base velocity", "m/s", per.lin_vel, config.periodic_lin_vel_tol_mps);
+    add("periodicity", "periodic base rates", "rad/s", per.rate, config.periodic_rate_tol_radps);
+    add("periodicity", "periodic joint rates", "rad/s", per.joint_rate, config.periodic_rate_tol_radps);
 
-    add("plan", "plan base position", "m", plan_pos, config.plan_pos_tol_m);
-    add("plan", "plan base angles", "rad", plan_ang, config.plan_angle_tol_rad);
-    add("plan", "plan joint angles", "rad", plan_joint, config.plan_angle_tol_rad);
-    add("plan", "plan base velocity", "m/s", plan_lin_vel, config.plan_lin_vel_tol_mps);
-    add("plan", "plan base rates", "rad/s", plan_rate, config.plan_rate_tol_radps);
-    add("plan", "plan joint rates", "rad/s", plan_joint_rate, config.plan_rate_tol_radps);
+    add("plan", "plan base position", "m", plan.pos, config.plan_pos_tol_m);
+    add("plan", "plan base angles", "rad", plan.ang, config.plan_angle_tol_rad);
+    add("plan", "plan joint angles", "rad", plan.joint, config.plan_angle_tol_rad);
+    add("plan", "plan base velocity", "m/s", plan.lin_vel, config.plan_lin_vel_tol_mps);
+    add("plan", "plan base rates", "rad/s", plan.rate, config.plan_rate_tol_radps);
+    add("plan", "plan joint rates", "rad/s", plan.joint_rate, config.plan_rate_tol_radps);
     add("plan", "plan COM height", "m", plan_com, config.plan_com_height_tol_m);
     if constexpr (kFull) add("plan", "plan spring deflection", "rad", plan_spring, config.plan_spring_tol_rad);
     add("info", "plan torque", "N m", plan_torque, 0.0, true);

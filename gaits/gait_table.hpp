@@ -28,7 +28,7 @@ namespace gaits {
 
 constexpr int kDsOutputs = 6;
 constexpr int kSsOutputs = 9;
-constexpr int kMaxGaitNodes = 32;
+constexpr int kMaxGaitNodes = 64;
 constexpr int kMaxGaitCoordinates = 22;  // the full model's velocity dimension
 constexpr int kGaitMotors = 10;          // left hip roll, hip yaw, hip pitch, knee, toe; right same
 
@@ -54,6 +54,8 @@ struct GaitBounds {
   double min_clearance_quarter_m;
   double max_swing_height_m;
   double kp, kd;                       // output dynamics ÿ + k_d ẏ + k_p y = 0 of the NLP
+  double swing_yaw_max_rad;            // |swing sole yaw| band
+  double swing_pitch_max_rad;          // |swing sole pitch| band (the NLP bounds its sine)
 };
 
 struct GaitTable {

@@ -6,7 +6,7 @@
 set -euo pipefail
 bin=build/host
 "$bin/gait-opt" --model simple --quiet --table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple
-"$bin/gait-opt" --model full --quiet --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
+"$bin/gait-opt" --model full --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
 "$bin/gait-library" --out gaits/gait_library_table.cpp
 make --no-print-directory -s "$bin/gait-check"
 "$bin/gait-check"

@@ -174,7 +174,7 @@ struct SwingFootFunctor {
   using GM = GaitModel<kKind>;
   static constexpr int kNv = GM::kNv, kNq = GM::kNq;
   static constexpr int kN = kNv;
-  static constexpr int kM = 2;
+  static constexpr int kM = 3;
   const GM* gm;
   template <class S>
   void operator()(const S* z, S* f) const {
@@ -188,6 +188,7 @@ struct SwingFootFunctor {
     using std::atan2;
     f[0] = p(2);
     f[1] = atan2(-d(1), -d(0));  // heel → toe: 0 for a foot pointing forward
+    f[2] = d(2);                 // sine of the sole line's inclination (the swing sole pitch output)
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -57,6 +58,15 @@ cassie::LegJoint full_joint(int j) {
 }
 }  // namespace
 
+GaitSettings default_gait_settings(CassieModelKind kind) {
+  GaitSettings s;
+  if (kind == CassieModelKind::kFull) {
+    s.ds_intervals = 32;
+    s.ss_intervals = 20;
+  }
+  return s;
+}
+
 std::string GaitSettings::hash() const {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
@@ -70,6 +80,11 @@ std::string GaitSettings::hash() const {
   if (lift_unload_N != 0.0 || lift_friction_mu != friction_mu) {  // appended so older hashes stay valid
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " %.17g %.17g", lift_unload_N, lift_friction_mu);
+  }
+  {
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " swing pitch %.17g tube %.17g %.17g", swing_pitch_max_rad, output_tube,
+                  output_rate_tube);
   }
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {
@@ -282,6 +297,20 @@ void GaitProblem<kKind>::build() {
     }
   };
 
+  // The output tube at a node after the first (GaitSettings::output_tube): |y|, |ẏ| bounded.
+  auto output_tube = [&](const NodeVars& v, auto functor, int n_out, int alpha, int t_var, double s,
+                         const std::string& where) {
+    if (!(st.output_tube > 0.0)) return;
+    const int r = n.add_rows(2 * n_out, -st.output_tube, st.output_tube, where);
+    for (int o = 0; o < n_out; ++o) {
+      n.g_lo[r + n_out + o] = -st.output_rate_tube;
+      n.g_hi[r + n_out + o] = st.output_rate_tube;
+    }
+    n.add_block(ad(functor, cat({range(v.x, nv), range(v.xd, nv)}), range(r, 2 * n_out), 2 * nv));
+    outputs_alpha(r, n_out, alpha, t_var, 1, s);
+    outputs_alpha(r + n_out, n_out, alpha, t_var, 2, s);
+  };
+
   // Double support.
   for (int k = 0; k <= st.ds_intervals; ++k) {
     const NodeVars& v = ds_nodes[k];
@@ -311,7 +340,10 @@ void GaitProblem<kKind>::build() {
       outputs_alpha(ys, kDsOutputs, alpha_ds, t_ds, 1, 0.0);
       outputs_alpha(ys + kDsOutputs, kDsOutputs, alpha_ds, t_ds, 2, 0.0);
     }
-    if (k > 0) collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals, "ds k" + std::to_string(k));
+    if (k > 0) {
+      collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals, "ds k" + std::to_string(k));
+      output_tube(v, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, alpha_ds, t_ds, s, "ds tube k" + std::to_string(k));
+    }
   }
   // Lift: identity map, DS end = SS start.
   for (int part = 0; part < 2; ++part) {
@@ -340,15 +372,17 @@ void GaitProblem<kKind>::build() {
                    cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
     outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
     friction(v, 0, st.friction_mu, "ss k" + std::to_string(k) + " left");
-    const int sw = n.add_rows(2, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
+    const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;
+    n.g_lo[sw + 2] = -std::sin(st.swing_pitch_max_rad);
+    n.g_hi[sw + 2] = std::sin(st.swing_pitch_max_rad);
     const int N = st.ss_intervals;
     if (2 * k == N) n.g_lo[sw] = st.min_clearance_mid_m;
     // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
     // not a node, and an exact test would silently drop the bound; found by gait-check).
     if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
-    n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 2), nv));
+    n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
     if (k == 0) {
       const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0, "ss y0");
       n.add_block(ad(OutputStartFunctor<kKind, true>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
@@ -356,7 +390,10 @@ void GaitProblem<kKind>::build() {
       outputs_alpha(ys, kSsOutputs, alpha_ss, t_ss, 1, 0.0);
       outputs_alpha(ys + kSsOutputs, kSsOutputs, alpha_ss, t_ss, 2, 0.0);
     }
-    if (k > 0) collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals, "ss k" + std::to_string(k));
+    if (k > 0) {
+      collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals, "ss k" + std::to_string(k));
+      output_tube(v, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, alpha_ss, t_ss, s, "ss tube k" + std::to_string(k));
+    }
   }
   // Impact and relabelling back to the first DS node.
   {

@@ -77,7 +77,20 @@ struct GaitSettings {
   double yaw_max_rad = 0.05;
   double hip_yaw_max_rad = 0.10;     // facts: hip yaw joints 0; small band
   double swing_yaw_max_rad = 0.05;   // facts: swing foot yaw 0
+  // facts: swing foot pitch 0; the same band as yaw. Without it the light swing foot flailed
+  // (toe −1.6 → −0.6 → −2.1 rad at 11.5 rad/s, its velocity limit, ±380 rad/s²: nothing in the
+  // cost resists), and that motion was the largest collocation error of the plan (the checker's
+  // "plan output error at nodes": 0.011 in the swing sole pitch, both models).
+  double swing_pitch_max_rad = 0.05;
   double kp = 400.0, kd = 60.0;      // gait-design-facts: cassie_opt output dynamics k_p 400, k_d 60
+  // Output tube: |y| ≤ output_tube [m or rad] and |ẏ| ≤ output_rate_tube at every node after a
+  // domain's first. In continuous time the output dynamics keep y ≡ 0 from y = ẏ = 0; at the nodes of
+  // the trapezoidal rule they do not (y = 0 at every node over-determines α, see C2 above), and the
+  // optimizer used that freedom: with the swing pitch band, the simple optimum ended SS with the
+  // swing sole pitch 0.066 off its Bézier (the executed foot landed pitched; build/host/gait-check's
+  // "plan output error at nodes"). The tube keeps the plan on the Bézier it bakes; 0 disables it.
+  double output_tube = 2e-3;
+  double output_rate_tube = 5e-2;
   double torque_weight = 1e-4;       // gait-design-facts: 1e-4 weighted torque²
   double max_base_speed_mps = 2.0;
   double max_base_rate_radps = 5.0;
@@ -85,6 +98,14 @@ struct GaitSettings {
   double max_acceleration = 500.0;   // bound on every ẍ entry (keeps early iterates sane)
   std::string hash() const;          // FNV-1a of every setting, for the table metadata
 };
+
+// The settings a model's gaits are solved with (make gaits, make bench-gaits, gait-opt and
+// gait-library start from these). The full model's grid is finer, DS 32 / SS 20 intervals: its
+// leg springs carry an 8 Hz mode of the body, which the trapezoidal rule at SS 10 (40 ms) does not
+// resolve; measured with build/host/gait-check (docs/gaits.md): plan base rates 2.1 rad/s off at
+// SS 10, 0.45 at SS 20; the lifting sole's ZMP excess 1.5 N·m at DS 16, 0.26 at DS 32. DS 48 / SS 24
+// found a worse optimum (cost 30.4 against 24.7, 667 s) that was no closer to passing.
+GaitSettings default_gait_settings(CassieModelKind kind);
 
 // Indices of one node's variables in the NLP vector.
 struct NodeVars {

@@ -19,7 +19,10 @@ struct SolverOptions {
   double constr_viol_tol = 1e-6;
   int max_iter = 1000;
   int print_level = 5;  // IPOPT's per-iteration lines
-  int mumps_pivot_order = 5;  // METIS: deterministic (SCOTCH, 3, is not run to run here)
+  // METIS: deterministic on the simple model (SCOTCH, 3, is not run to run here), but not on the
+  // full model's DS 32 / SS 20 KKT system, where two runs differ from the first iteration on
+  // (AMD, 0, and PORD, 4, agree there; an AMD full solve took over 10 minutes): docs/gaits.md.
+  int mumps_pivot_order = 5;
   bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "gaits/optimizer/cpp_array_writer.hpp"
+#include "gaits/optimizer/table_writer.hpp"
 
 #include "gaits/gait_library.hpp"
 
@@ -17,6 +18,7 @@ bool consistent(const std::vector<GaitSolution>& s, const std::vector<LibraryEnt
     if (s[i].alpha_ds.size() != static_cast<size_t>(kDsOutputs * kBezierCoefficients)) return false;
     if (s[i].alpha_ss.size() != static_cast<size_t>(kSsOutputs * kBezierCoefficients)) return false;
     if (i > 0 && !(s[i].vx_mps > s[i - 1].vx_mps)) return false;
+    if (s[i].ds_nodes + s[i].ss_nodes > kMaxGaitNodes || s[i].nv > kMaxGaitCoordinates) return false;
   }
   return true;
 }
@@ -68,17 +70,30 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
     }
     std::fprintf(f, "     }},\n");
   }
+  std::fprintf(f, "};\n\n");
+  // The full tables (gaits/gait_library.hpp: for the checker and the figures, not the image).
+  std::fprintf(f, "const GaitTable kGaitLibraryTables[] = {\n");
+  bool ok = true;
+  for (int i = 0; i < n; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "kGaitLibrary[%d] vx %+.3f", i, s[static_cast<size_t>(i)].vx_mps);
+    ok = write_gait_table_initializer(f, s[static_cast<size_t>(i)], name) && ok;
+    std::fprintf(f, ",\n");
+  }
   std::fprintf(f,
                "};\n\n"
+               "static_assert(sizeof(kGaitLibraryTables) / sizeof(kGaitLibraryTables[0]) ==\n"
+               "              sizeof(kGaitLibraryEntries) / sizeof(kGaitLibraryEntries[0]), \"one table per entry\");\n\n"
                "constexpr int kNumEntries = static_cast<int>(sizeof(kGaitLibraryEntries) / sizeof(kGaitLibraryEntries[0]));\n"
                "static_assert(kNumEntries <= kMaxGaitLibraryEntries, \"too many entries\");\n"
                "static_assert(gait_library_flash_bytes(kNumEntries) <= kGaitLibraryFlashBudget_bytes,\n"
                "              \"the gait library exceeds its flash budget\");\n\n"
                "}  // namespace\n\n"
-               "const GaitLibrary kGaitLibrary = {GaitModel::%s, kNumEntries, kGaitLibraryEntries};\n\n"
+               "const GaitLibrary kGaitLibrary = {GaitModel::%s, kNumEntries, kGaitLibraryEntries};\n"
+               "const GaitLibraryPlans kGaitLibraryPlans = {kNumEntries, kGaitLibraryTables};\n\n"
                "}  // namespace gaits\n",
                s[0].model == "full" ? "kFull" : "kSimple");
-  return std::fclose(f) == 0;
+  return std::fclose(f) == 0 && ok;
 }
 
 }  // namespace gaits::opt

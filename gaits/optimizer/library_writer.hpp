@@ -1,7 +1,7 @@
 #pragma once
 // Writes solved gaits as the firmware's gait library (gaits/gait_library.hpp): generated C++ with
-// one `const GaitLibraryEntry kGaitLibraryEntries[]` (durations and Bézier coefficients only) and
-// `const GaitLibrary kGaitLibrary` (host-only).
+// one `const GaitLibraryEntry kGaitLibraryEntries[]` (durations and Bézier coefficients only),
+// `const GaitLibrary kGaitLibrary`, and the full tables `kGaitLibraryPlans` (host-only writer).
 #include <string>
 #include <vector>
 

@@ -1,16 +1,21 @@
-// Checks the baked gaits (gaits/gait_tables.hpp) with the independent closed-loop checker
-// (host_sim/gait_check/gait_checker.hpp) and prints one report per table.
+// Checks the baked gaits (gaits/gait_tables.hpp, and every gait of the library: gaits/gait_library.hpp)
+// with the independent closed-loop checker (host_sim/gait_check/gait_checker.hpp) and prints one
+// report per table, then a one-line verdict per table.
 // Usage: build/host/gait-check [--step-ms MS] [--baumgarte RAD_PER_S]
 //   exit status 0 only if every table passes (options: integrator convergence studies).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include <vector>
+
+#include "gaits/gait_library.hpp"
 #include "gaits/gait_tables.hpp"
 #include "host_sim/gait_check/gait_checker.hpp"
 
 int main(int argc, char** argv) {
-  const gaits::GaitTable* tables[] = {&gaits::kGaitSteppingSimple, &gaits::kGaitSteppingFull};
+  std::vector<const gaits::GaitTable*> tables = {&gaits::kGaitSteppingSimple, &gaits::kGaitSteppingFull};
+  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) tables.push_back(&gaits::kGaitLibraryPlans.tables[i]);
   host_sim::GaitCheckConfig config;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--step-ms") == 0 && i + 1 < argc) {
@@ -23,12 +28,15 @@ int main(int argc, char** argv) {
     }
   }
   bool all_pass = true;
+  std::vector<bool> passed;
   for (const gaits::GaitTable* t : tables) {
     const host_sim::GaitCheckReport report = host_sim::check_gait(*t, config);
     host_sim::print_gait_check_report(report, stdout);
     std::printf("\n");
+    passed.push_back(report.pass);
     all_pass = all_pass && report.pass;
   }
+  for (size_t i = 0; i < tables.size(); ++i) std::printf("  %-4s %s\n", passed[i] ? "ok" : "FAIL", tables[i]->name);
   std::printf("gait-check: %s\n", all_pass ? "all tables pass" : "FAILED");
   return all_pass ? 0 : 1;
 }

@@ -143,6 +143,7 @@ struct Checker {
     Eigen::Matrix<double, kNc, 1> lambda;
     double y[gaits::kSsOutputs];
     double y_des[gaits::kSsOutputs];
+    double yd_err[gaits::kSsOutputs];  // ẏ − Ḃ_α
   };
 
   const gaits::GaitTable& table;
@@ -340,19 +341,34 @@ struct Checker {
     return true;
   }
 
-  // Table torques linearly interpolated between the DS nodes (t since DS start).
-  VecU table_torque(double t) const {
+  // The table's nodes a, b around t (t since DS start; DS nodes up to T_ds, SS nodes after) and
+  // the weight of b, for linear interpolation between them.
+  void bracket(double t, int& a, int& b, double& w) const {
     const int first = t <= table.ds_duration_s + 1e-12 ? 0 : table.num_ds_nodes;
     const int count = first == 0 ? table.num_ds_nodes : table.num_ss_nodes;
-    int k = first;
-    while (k + 2 < first + count && table.nodes[k + 1].t_s < t) ++k;
-    const gaits::GaitNode& a = table.nodes[k];
-    const gaits::GaitNode& b = table.nodes[k + 1];
-    const double span = b.t_s - a.t_s;
-    const double w = span > 0.0 ? std::clamp((t - a.t_s) / span, 0.0, 1.0) : 0.0;
+    a = first;
+    while (a + 2 < first + count && table.nodes[a + 1].t_s < t) ++a;
+    b = a + 1;
+    const double span = table.nodes[b].t_s - table.nodes[a].t_s;
+    w = span > 0.0 ? std::clamp((t - table.nodes[a].t_s) / span, 0.0, 1.0) : 0.0;
+  }
+
+  // Table torques linearly interpolated between the nodes.
+  VecU table_torque(double t) const {
+    int a, b;
+    double w;
+    bracket(t, a, b, w);
     VecU u;
-    for (int m = 0; m < kMotors; ++m) u(m) = (1.0 - w) * a.u_Nm[m] + w * b.u_Nm[m];
+    for (int m = 0; m < kMotors; ++m) u(m) = (1.0 - w) * table.nodes[a].u_Nm[m] + w * table.nodes[b].u_Nm[m];
     return u;
+  }
+
+  // The planned right-sole normal force [N] linearly interpolated between the (DS) nodes.
+  double table_right_normal_force(double t) const {
+    int a, b;
+    double w;
+    bracket(t, a, b, w);
+    return (1.0 - w) * table.nodes[a].f_right_W_N[2] + w * table.nodes[b].f_right_W_N[2];
   }
 
   // The controller of one domain at (q, v), time t since DS start (see gait_checker.hpp):
@@ -415,6 +431,7 @@ struct Checker {
       const double b1 = gaits::bezier_d1(alpha, phase) / T;
       const double b2 = gaits::bezier_d2(alpha, phase) / (T * T);
       s.y_des[o] = b0;
+      s.yd_err[o] = yd[o] - b1;
       const double ydd_cmd = b2 - kd * (yd[o] - b1) - kp * (s.y[o] - b0);
       g(o) = ydd_cmd - bias[o] - Jy.row(o).dot(a0);
     }
@@ -441,9 +458,30 @@ struct Checker {
     } else {
       // min |u − u_table|² subject to G u = g:  u = u_t + Gᵀ (G Gᵀ)⁻¹ (g − G u_t).
       const VecU u_ref = table_torque(t);
-      const Eigen::LLT<Eigen::Matrix<double, kOut, kOut>> llt_G(G * G.transpose());
-      if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
-      s.u = u_ref + G.transpose() * llt_G.solve(g - G * u_ref);
+      if constexpr (kFull) {
+        // The lifting (right) sole's normal force follows the plan's, linearly interpolated between
+        // the DS nodes, as a 7th row: the load moves to the stance foot as planned and the lift
+        // event f_z = 0 falls at T_ds (the paper's controller blends the stance feed-forward
+        // between the feet in DS for the same reason). Without it the full model's foot unloaded
+        // 2.4 ms early and the SS inherited the mismatch (docs/gaits.md). Only here: in the simple
+        // model the outputs already fix the load split of the rigid closed chain, and the row is
+        // nearly dependent on theirs (thousands of N m near the lift).
+        constexpr int kRows = kOut + 1;
+        constexpr int kLiftRow = dynamics::kFootContactRows + 2;
+        Eigen::Matrix<double, kRows, kMotors> Ga;
+        Eigen::Matrix<double, kRows, 1> ga;
+        Ga.template topRows<kOut>() = G;
+        ga.template head<kOut>() = g;
+        Ga.row(kOut) = lambda_u.row(kLiftRow);
+        ga(kOut) = table_right_normal_force(t) - lambda0(kLiftRow);
+        const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt_G(Ga * Ga.transpose());
+        if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
+        s.u = u_ref + Ga.transpose() * llt_G.solve(ga - Ga * u_ref);
+      } else {
+        const Eigen::LLT<Eigen::Matrix<double, kOut, kOut>> llt_G(G * G.transpose());
+        if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
+        s.u = u_ref + G.transpose() * llt_G.solve(g - G * u_ref);
+      }
     }
     s.lambda = lambda0 + lambda_u * s.u;
     s.vdot = a0 + A * s.u;
@@ -466,6 +504,8 @@ struct Checker {
   GaitCheckReport report;
   Worst friction_x{true}, friction_y{true}, normal{false}, zmp{true}, torsion{true}, torque{true};
   Worst joint_limit{true}, swing_min{false}, swing_max{true}, track_ds{true}, track_ss{true};
+  Worst start_err_ds{true}, start_err_ss{true};
+  Worst swing_yaw{true}, swing_pitch{true};  // |angle| − band
   Worst clear_window[3] = {Worst(false), Worst(false), Worst(false)};
   Worst clear_exact[3] = {Worst(false), Worst(false), Worst(false)};
   double clear_exact_dist[3] = {1e9, 1e9, 1e9};
@@ -476,6 +516,7 @@ struct Checker {
   StateWorst plan;
   Worst plan_com{true}, plan_spring{true}, plan_torque{true}, plan_force{true};
   Worst node0_torque{true}, node0_force{true};  // the controller at the table's own node 0
+  Worst plan_residual{true};                     // |y − B_α| at the table's own node states
   double lift_force_N = 0.0;
 
   double mu() const { return table.bounds.friction_mu; }
@@ -508,16 +549,57 @@ struct Checker {
     }
   }
 
-  void check_tracking(const double* y, const double* y_des, int n, bool ss, double t) {
+  // Tracking: the output error e = y − B_α must follow the commanded error dynamics
+  // ë + k_d ė + k_p e = 0 from its value at the domain's start (t0): what the controller is for
+  // (no saturation, no singular output map, no integration trouble). The start error itself — the
+  // executed state at the switch against the plan's, e.g. the full model's spring deflections
+  // moving the undeflected-leg outputs — is reported separately (informational); the plan
+  // checks bound the motion it causes.
+  template <int kNc>
+  void check_tracking(const Sample<kNc>& s, int n, bool ss, double t, double t0, double* e0, double* ed0) {
+    const bool start = t == t0;
     for (int o = 0; o < n; ++o) {
-      (ss ? track_ss : track_ds).update(std::fabs(y[o] - y_des[o]), t, ss ? kSsOutputNames[o] : kDsOutputNames[o], "");
+      const char* name = ss ? kSsOutputNames[o] : kDsOutputNames[o];
+      const double e = s.y[o] - s.y_des[o];
+      if (start) {
+        e0[o] = e;
+        ed0[o] = s.yd_err[o];
+        (ss ? start_err_ss : start_err_ds).update(std::fabs(e), t, name, "");
+      }
+      const double e_pd = pd_error(e0[o], ed0[o], table.bounds.kp, table.bounds.kd, t - t0);
+      (ss ? track_ss : track_ds).update(std::fabs(e - e_pd), t, name, "");
     }
+  }
+
+  // Solution at time τ of ë + k_d ė + k_p e = 0 from e(0) = e0, ė(0) = ė0 (all damping cases).
+  static double pd_error(double e0, double ed0, double kp, double kd, double tau) {
+    const double disc = kd * kd - 4.0 * kp;
+    const double sigma = -0.5 * kd;
+    if (disc > 1e-9 * kd * kd) {
+      const double r1 = sigma + 0.5 * std::sqrt(disc), r2 = sigma - 0.5 * std::sqrt(disc);
+      const double c1 = (ed0 - r2 * e0) / (r1 - r2);
+      return c1 * std::exp(r1 * tau) + (e0 - c1) * std::exp(r2 * tau);
+    }
+    if (disc < -1e-9 * kd * kd) {
+      const double w = 0.5 * std::sqrt(-disc);
+      return std::exp(sigma * tau) * (e0 * std::cos(w * tau) + (ed0 - sigma * e0) / w * std::sin(w * tau));
+    }
+    return (e0 + (ed0 - sigma * e0) * tau) * std::exp(sigma * tau);
   }
 
   // Swing (right) sole midpoint height, from `kin` of the last evaluation.
   double swing_height() const {
     const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
     return dynamics::point_position_W(kin, fb, geometry.sole_mid_foot_m[1])(2);
+  }
+
+  // Swing (right) sole line's yaw (heel → toe, 0 pointing forward) and pitch (its inclination),
+  // from `kin` of the last evaluation: what the NLP bounds at the nodes.
+  void swing_sole_angles(double& yaw_rad, double& pitch_rad) const {
+    const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
+    const Eigen::Vector3d d = kin.R_WB[fb] * geometry.sole_axis_foot[1];
+    yaw_rad = std::atan2(-d(1), -d(0));
+    pitch_rad = std::asin(std::clamp(d(2), -1.0, 1.0));
   }
 
   double total_com_z(const VecQ& q) {
@@ -627,6 +709,7 @@ struct Checker {
     const double dt = dom.duration_s / steps;
     const int per_node = (num_nodes > 1 && steps % (num_nodes - 1) == 0) ? steps / (num_nodes - 1) : 0;
     Sample<kNc> s1, s_prev;
+    double e0[gaits::kSsOutputs] = {}, ed0[gaits::kSsOutputs] = {};  // output error at the domain's start
     VecQ q_prev = q;
     VecV v_prev = v;
     if (t_end_s != nullptr) *t_end_s = dom.t0_s;
@@ -664,11 +747,15 @@ struct Checker {
       }
       check_contacts(s1.lambda.data(), num_feet, t);
       check_state(q, s1.u, t);
-      check_tracking(s1.y, s1.y_des, kOut, dom.single_support, t);
+      check_tracking(s1, kOut, dom.single_support, t, dom.t0_s, e0, ed0);
       if (dom.single_support) {
         const double z = swing_height();
         swing_min.update(z, t, "right sole", "");
         swing_max.update(z, t, "right sole", "");
+        double yaw_rad, pitch_rad;
+        swing_sole_angles(yaw_rad, pitch_rad);
+        swing_yaw.update(std::fabs(yaw_rad) - table.bounds.swing_yaw_max_rad, t, "right sole", "");
+        swing_pitch.update(std::fabs(pitch_rad) - table.bounds.swing_pitch_max_rad, t, "right sole", "");
         const double phase = n / static_cast<double>(steps);
         for (int c = 0; c < 3; ++c) {
           const double centre = 0.25 * (c + 1);
@@ -732,6 +819,7 @@ struct Checker {
   void add_constraint_items() {
     add("info", "node 0 torque vs table", "N m", node0_torque, 0.0, true);
     add("info", "node 0 sole force vs table", "N", node0_force, 0.0, true);
+    add("info", "plan output error at nodes", "m or rad", plan_residual, 0.0, true);
     const double tolN = config.contact_force_tol_N;
     add("constraint", "friction x", "N (|f_x| - mu f_z)", friction_x, tolN);
     add("constraint", "friction y", "N (|f_y| - mu f_z)", friction_y, tolN);
@@ -742,6 +830,8 @@ struct Checker {
     add("constraint", "joint limit", "rad (beyond range)", joint_limit, 0.0);
     add("constraint", "swing height min", "m", swing_min, -config.swing_ground_tol_m);
     add("constraint", "swing height max", "m", swing_max, table.bounds.max_swing_height_m);
+    add("constraint", "swing sole yaw", "rad (|yaw| - band)", swing_yaw, config.swing_angle_tol_rad);
+    add("constraint", "swing sole pitch", "rad (|pitch| - band)", swing_pitch, config.swing_angle_tol_rad);
     const char* clear_names[3] = {"clearance 1/4 (window)", "clearance 1/2 (window)", "clearance 3/4 (window)"};
     const char* exact_names[3] = {"clearance 1/4 (exact phase)", "clearance 1/2 (exact phase)",
                                   "clearance 3/4 (exact phase)"};
@@ -752,6 +842,41 @@ struct Checker {
     }
     add("constraint", "tracking DS", "m or rad", track_ds, config.tracking_tol);
     add("constraint", "tracking SS", "m or rad", track_ss, config.tracking_tol);
+    add("info", "output error at DS start", "m or rad", start_err_ds, 0.0, true);
+    add("info", "output error at SS start", "m or rad", start_err_ss, 0.0, true);
+  }
+
+  // The plan's own output error y^a(q_k) − B_α(t_k) at its nodes (the table's states, not the
+  // executed ones). In continuous time it is zero: ÿ + k_d ẏ + k_p y = 0 from y = ẏ = 0 at each
+  // domain's start keeps y ≡ 0. What is left is the collocation error of the trapezoidal rule,
+  // which the closed loop cannot follow: it is the first thing to look at when the executed
+  // motion leaves the plan (informational).
+  GaitCheckStatus plan_output_residual() {
+    const Domain ds{false, gaits::kDsOutputs, table.alpha_ds, table.ds_duration_s, 0.0};
+    const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, table.ds_duration_s};
+    for (int k = 0; k < table.num_ds_nodes + table.num_ss_nodes; ++k) {
+      const gaits::GaitNode& n = table.nodes[k];
+      VecQ q;
+      VecV v;
+      table_to_model(n.x, n.xd, q, v);
+      GaitCheckStatus st;
+      if (k < table.num_ds_nodes) {
+        Sample<dynamics::cassie_domain_rows(CassieDomain::kDoubleSupport)> s;
+        st = evaluate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, n.t_s, ds, s);
+        for (int o = 0; o < gaits::kDsOutputs && st == GaitCheckStatus::kOk; ++o)
+          plan_residual.update(std::fabs(s.y[o] - s.y_des[o]), n.t_s, kDsOutputNames[o], "");
+      } else {
+        Sample<dynamics::cassie_domain_rows(CassieDomain::kSingleSupportLeft)> s;
+        st = evaluate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, n.t_s, ss, s);
+        for (int o = 0; o < gaits::kSsOutputs && st == GaitCheckStatus::kOk; ++o)
+          plan_residual.update(std::fabs(s.y[o] - s.y_des[o]), n.t_s, kSsOutputNames[o], "");
+      }
+      if (st != GaitCheckStatus::kOk) {
+        report.failure_time_s = n.t_s;
+        return st;
+      }
+    }
+    return GaitCheckStatus::kOk;
   }
 
   static int steps_for(double duration, int intervals, double step) {
@@ -784,6 +909,7 @@ struct Checker {
       }
       for (int r = 0; r < kNcDs; ++r) gamma_target[r] = r < kNcDs - 2 ? hc.gamma(r) : 0.0;
     }
+    if ((report.status = plan_output_residual()) != GaitCheckStatus::kOk) return;
     const double T = table.ds_duration_s + table.ss_duration_s;  // the planned step
     const Domain ds{false, gaits::kDsOutputs, table.alpha_ds, table.ds_duration_s, 0.0};
     const int ds_steps = steps_for(table.ds_duration_s, nds - 1, config.step_s);

@@ -18,7 +18,9 @@
 // with J_c the domain's rows of dynamics::cassie_domain_constraints (sole contacts and the loop
 // rows) and y the domain's outputs of gaits/gait_table.hpp (undeflected leg). In SS the system is
 // square; in DS u is the torque closest to the table's (linearly interpolated between nodes) that
-// satisfies the 6 output rows (equality-constrained least squares).
+// satisfies the 6 output rows (equality-constrained least squares) and, in the full model, a 7th
+// row: the right sole's normal force follows the plan's (linearly interpolated), so the load
+// leaves the lifting foot as planned (see evaluate() for why not in the simple model).
 //
 // Every integration step re-evaluates the constraints of the NLP (friction pyramid, f_z ≥ 0, ZMP,
 // torsion, torque and joint limits, swing sole height and clearances, output tracking); at the
@@ -60,6 +62,7 @@ struct GaitCheckConfig {
   // 0.0185 rad, base rates 0.044 rad/s, joint rates 0.13 rad/s, COM height 0.8 mm (plan).
   double contact_force_tol_N = 1.0;         // f_z ≥ −1 N, friction/ZMP/torsion excess ≤ 1 N (× arm):
                                             // 0.3 % of body weight, the NLP's force residual scale
+  double swing_angle_tol_rad = 1e-2;        // swing sole yaw/pitch beyond their band between nodes
   double swing_ground_tol_m = 1e-3;         // swing sole z ≥ −1 mm: lift-off/touchdown instants sit
                                             // on z = 0; 1 mm is below the sole capsule's radius
   double tracking_tol = 1e-3;               // |y − B_α| ≤ 1 mm / 1 mrad: the PD (k_p 400, k_d 60)

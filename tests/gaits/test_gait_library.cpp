@@ -46,6 +46,7 @@ const GaitLibraryEntry kNoZero[] = {make_entry(-0.6, 0.0), make_entry(0.3, 0.0),
 const GaitLibrary kNoZeroLibrary = {gaits::GaitModel::kSimple, 3, kNoZero};
 
 bool same_bits(const GaitLibraryEntry& a, const GaitLibraryEntry& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 GaitLibraryEntry poisoned() {
   GaitLibraryEntry e;
@@ -199,7 +200,7 @@ TEST(GaitLibrary, OneEntryLibraryReturnsItsEntryForEveryFiniteCommand) {
 TEST(GaitLibrary, BakedLibraryIsSortedHasStandingStillAndNoLateralSpeed) {
   const GaitLibrary& lib = gaits::kGaitLibrary;
   CHECK(gaits::gait_library_is_valid(lib));
-  CHECK(lib.model == gaits::GaitModel::kFull);
+  CHECK(lib.model == gaits::GaitModel::kSimple);
   CHECK(baked_zero() != nullptr);
   for (int i = 0; i < lib.num_entries; ++i) {
     const GaitLibraryEntry& e = lib.entries[i];
@@ -211,16 +212,35 @@ TEST(GaitLibrary, BakedLibraryIsSortedHasStandingStillAndNoLateralSpeed) {
   }
 }
 
+// The compact entries and the full tables (what the checker checks) come from the same solves:
+// every entry must be its table's speed, durations and coefficients bit for bit.
+TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
+  const GaitLibrary& lib = gaits::kGaitLibrary;
+  LONGS_EQUAL(lib.num_entries, gaits::kGaitLibraryPlans.num_tables);
+  for (int i = 0; i < lib.num_entries; ++i) {
+    const GaitLibraryEntry& e = lib.entries[i];
+    const gaits::GaitTable& t = gaits::kGaitLibraryPlans.tables[i];
+    CHECK(t.model == lib.model);
+    CHECK(same_bits(e.vx_mps, t.vx_mps) && same_bits(e.vy_mps, t.vy_mps));
+    CHECK(same_bits(e.ds_duration_s, t.ds_duration_s) && same_bits(e.ss_duration_s, t.ss_duration_s));
+    for (int o = 0; o < kDsOutputs; ++o)
+      for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ds[o][k], t.alpha_ds[o][k]));
+    for (int o = 0; o < kSsOutputs; ++o)
+      for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ss[o][k], t.alpha_ss[o][k]));
+  }
+}
+
 TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVx) {
   // α_·[0] is the output at the start of each domain. Between neighbouring solved speeds it must
   // change by a physically small amount, or the blend of the two is not near an orbit (and a warm
-  // start jumped to another branch). Measured on the baked full-model grid (−0.4 … 0.8 m/s, step
+  // start jumped to another branch). Measured on the baked simple-model grid (0 … 0.4 m/s, step
   // 0.2), largest change between neighbours, per 0.2 m/s:
-  //   forward offsets (DS row 0, SS rows 0, 4)    0.0554 m  (swing row 4, 0.6 → 0.8)
-  //   lateral, vertical (DS 1–2, SS 1–2, 5–6)     0.0025 m
-  //   angles (DS rows 3–5, SS rows 3, 7)          0.0603 rad (DS pitch, −0.4 → −0.2, leaving
-  //                                                 its 0.1 rad bound)
-  //   swing sole pitch sine (SS row 8)            1.3e-4;   T_ds 6.3e-9 s (at its 0.03 s bound)
+  //   forward offsets (DS row 0, SS rows 0, 4)    0.0568 m  (swing row 4, 0.2 → 0.4)
+  //   lateral, vertical (DS 1–2, SS 1–2, 5–6)     0.0004 m
+  //   angles (DS rows 3–5, SS rows 3, 7)          0.0255 rad (stance hip yaw, 0 → 0.2)
+  //   swing sole pitch sine (SS row 8)            1.4e-4;   T_ds 3e-12 s (at its 0.03 s bound)
+  // (−0.2 m/s is not in the grid because its DS pelvis pitch starts 0.11 rad from vx = 0's:
+  // gaits/optimizer/apps/gait-library.cpp.)
   // Bounds, with margin and why: forward 0.075 m — the step length changes by Δv_x (T_ds + T_ss)
   // ≈ 0.2 · 0.43 = 0.086 m per 0.2 m/s, which the stance and swing offsets share, so neither may
   // move by the whole of it; lateral/vertical 0.01 m — step width and pelvis height do not depend on

@@ -45,19 +45,25 @@ int main(int argc, char** argv) {
   }
   SolverOptions options;
   options.print_level = 0;
-  GaitSettings settings;
+  // The full model at DS 32 / SS 20 took 638–753 iterations to optimal, and one run did not finish
+  // in 1000: MUMPS's METIS ordering is not deterministic at that size (docs/gaits.md).
+  options.max_iter = 3000;
+  const GaitSettings simple_settings = default_gait_settings(CassieModelKind::kSimple);
+  const GaitSettings full_settings = default_gait_settings(CassieModelKind::kFull);
   // CPU seconds of this process next to the wall times: on a shared machine wall time includes
   // waiting for the core, CPU time does not.
   double cpu_s[3];
   std::clock_t c0 = std::clock();
-  const GaitSolution simple = solve_gait(CassieModelKind::kSimple, settings, options);
+  const GaitSolution simple = solve_gait(CassieModelKind::kSimple, simple_settings, options);
   cpu_s[0] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   c0 = std::clock();
-  const GaitSolution full = solve_gait(CassieModelKind::kFull, settings, options);
+  const GaitSolution full = solve_gait(CassieModelKind::kFull, full_settings, options);
   cpu_s[1] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  // The seed is mapped node by node, so the simple model is solved again on the full model's grid.
   c0 = std::clock();
-  const GaitSolution seeded = solve_gait(CassieModelKind::kFull, settings, options, &simple);
-  cpu_s[2] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC + cpu_s[0];
+  const GaitSolution seed = solve_gait(CassieModelKind::kSimple, full_settings, options);
+  const GaitSolution seeded = solve_gait(CassieModelKind::kFull, full_settings, options, &seed);
+  cpu_s[2] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 
   std::string report;
   report += "# make bench-gaits: Table 1 of the paper (FROST + IPOPT/ma57, i7-6820HQ) next to this optimizer\n";
@@ -68,10 +74,10 @@ int main(int argc, char** argv) {
   report += row("simple (cold)", kPaper[0], simple, simple.total_seconds, simple.iterations) + "\n";
   report += row("full (cold)", kPaper[1], full, full.total_seconds, full.iterations) + "\n";
   GaitSolution both = seeded;
-  both.ipopt_seconds += simple.ipopt_seconds;
-  both.eval_seconds += simple.eval_seconds;
-  report += row("full (seeded by simple)", kPaper[1], both, simple.total_seconds + seeded.total_seconds,
-                simple.iterations + seeded.iterations) + "\n";
+  both.ipopt_seconds += seed.ipopt_seconds;
+  both.eval_seconds += seed.eval_seconds;
+  report += row("full (seeded by simple)", kPaper[1], both, seed.total_seconds + seeded.total_seconds,
+                seed.iterations + seeded.iterations) + "\n";
   char cpu[200];
   std::snprintf(cpu, sizeof cpu, "# CPU seconds of this process: simple %.2f, full %.2f, full seeded (incl. simple) %.2f\n",
                 cpu_s[0], cpu_s[1], cpu_s[2]);

@@ -1,17 +1,23 @@
 // gait-library: solve the periodic step on a grid of forward speeds and bake the firmware's gait
 // library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
-//   build/host/gait-library [--model simple|full] [--vx-min -0.4] [--vx-max 0.8] [--vx-step 0.2]
+//   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.4] [--vx-step 0.2]
 //                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--no-fallback]
 //                           [--cold] [--dry-run] [--verbose]
 //
 // vx = 0 is solved from the cold (standing) guess; the grid is then walked outward in both
 // directions, each speed warm-started from its solved neighbour. If a speed does not converge,
 // in this order: (1) bridge — solve the halfway speed from the neighbour, then the speed from the
-// halfway solution; (2) more iterations — 2 × max_iter from the best solution available. The table
+// halfway solution; (2) more iterations — 2 × max_iter from the best solution available; (3) cold —
+// from the standing guess (measured, simple model, vx −0.4 warm from −0.2: restoration failed at
+// violation 1e-8 three times, and cold it is optimal after 355 iterations). The table
 // is written only if every grid speed is optimal (exit 1 otherwise). --cold solves every speed
 // from the cold guess instead (to measure what the warm start buys); --dry-run writes nothing.
 //
-// Measured on the full model (L-BFGS, 20 pairs; 2 shared cores): vx = 0 cold 357 iterations,
+// Measured on the simple model (the default; output tube, 2026-12-13): vx = 0 cold 235 iterations,
+// 0.2 and 0.4 warm 208 and 205, −0.2 532, 0.6 410; 0.8 failed warm, bridged and with 6000
+// iterations (restoration failed at violation 1e-8) and was optimal cold after 152. Before the
+// tube, warm starts took 629–1877 iterations where cold ones took 198–567.
+// Measured on the full model before the undeflected-leg outputs (L-BFGS, 20 pairs; 2 shared cores): vx = 0 cold 357 iterations,
 // 35–53 s. vx = 0.2 cold: 1000 iterations, violation 1.1 (far from feasible). vx = 0.2 warm from
 // 0: 1000 iterations stop at violation 8.7e-4; the 0.1 bridge from 0 at 7.8e-6 (both not
 // optimal); with 3000 allowed it is optimal after 2035 iterations (≈ 250–330 s). Starting IPOPT's
@@ -92,16 +98,25 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
   }
   GaitSolution m = solve_at(run, vx, best, 2 * it, (std::to_string(2 * it) + " iterations").c_str(), rep.seconds);
   rep.route = "warm failed; " + std::to_string(2 * it) + " iterations from " + fmt("%+.3f", best->vx_mps);
-  return m;
+  if (m.optimal) return m;
+  GaitSolution c = solve_at(run, vx, nullptr, it, "cold", rep.seconds);
+  rep.route = "warm, bridge and more iterations failed; cold";
+  return c;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model = "full", out = "gaits/gait_library_table.cpp";
-  double vx_min = -0.4, vx_max = 0.8, vx_step = 0.2;
+  // The simple model by default: its stepping gait passes the independent checker (docs/gaits.md);
+  // the full model's does not yet.
+  std::string model = "simple", out = "gaits/gait_library_table.cpp";
+  // The grid where every entry passes the independent checker and neighbours stay close
+  // (docs/gaits.md: solved on −0.4 … 0.8, the entries at −0.4, 0.6 and 0.8 m/s leave the checker on
+  // pelvis roll with the simple model's SS 10 grid; −0.2 passes it, but its DS pelvis pitch starts
+  // 0.11 rad from vx = 0's, beyond GaitLibrary.BakedStartCoefficientsAreContinuousInVx's bound).
+  double vx_min = 0.0, vx_max = 0.4, vx_step = 0.2;
   bool fallback = true, cold = false, dry_run = false;
-  Run run{CassieModelKind::kFull, GaitSettings{}, SolverOptions{}};
+  Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
   run.options.exact_hessian = false;  // L-BFGS: what converges today
   run.options.print_level = 0;
   // Measured (full model, vx 0 → 0.2 warm): 2035 iterations to optimal; at IPOPT's default 1000
@@ -136,6 +151,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   run.kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
+  run.settings = default_gait_settings(run.kind);
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0)) {
     std::fprintf(stderr, "need vx-step > 0 and vx-min <= 0 <= vx-max\n");
     return 2;

@@ -18,7 +18,10 @@ int main(int argc, char** argv) {
   std::string model = "simple", table, symbol = "kGait";
   bool seed_simple = false;
   SolverOptions options;
-  GaitSettings settings;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--model") model = argv[i + 1];
+  GaitSettings settings =
+      default_gait_settings(model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--model" && i + 1 < argc) model = argv[++i];
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
   const CassieModelKind kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
   GaitSolution seed;
   if (seed_simple && kind == CassieModelKind::kFull) {
+    // On the full model's grid (the seed is mapped node by node).
     seed = solve_gait(CassieModelKind::kSimple, settings, options);
     std::printf("seed: simple model %s, %d iterations, total %.3f s\n", seed.status.c_str(), seed.iterations,
                 seed.total_seconds);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "gaits/gait_library.hpp"
 #include "gaits/gait_tables.hpp"
 #include "host_sim/gait_check/gait_checker.hpp"
 
@@ -106,17 +107,47 @@ TEST(GaitChecker, ReportsABadTable) {
 }
 
 // The baked tables must pass (issue 6 acceptance). The simple table does (DS 16 intervals, the lift
-// as the event f_z = 0). The full table does not yet: its right sole unloads 2.4 ms before T_ds
-// (|f_x| − μ f_z 4.7 N on the way), and the early lift excites an 8 Hz pelvis-pitch mode on the
-// stance springs that carries the executed motion ±0.05 rad / ±2 rad/s off the plan
-// (build/host/gait-check; docs/gaits.md "What the checker found"). Enable when a regenerated full
-// table passes.
+// as the event f_z = 0, the output tube and the swing pitch band). The full table (DS 32 / SS 20)
+// does not yet, by little: the lifting sole's ZMP excess reaches 0.26 N·m in the last DS interval
+// (tolerance 0.08: the moment does not vanish with f_z in closed loop) and the swing tarsus rate
+// 0.55 rad/s off the plan (tolerance 0.5), from the swing leg's springs (build/host/gait-check;
+// docs/gaits.md "What the checker found"). Enable when a regenerated full table passes.
 TEST(GaitChecker, PassesTheBakedSimpleTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingSimple);
   CHECK_TEXT(r.pass, failing_items(r).c_str());
   // The lift event falls on the plan's: the optimizer's last DS node has the right f_z = 0.
   DOUBLES_EQUAL(gaits::kGaitSteppingSimple.ds_duration_s, r.lift_time_s, 1e-4);
   DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
+  // The plan stays on the Bézier it bakes at its own nodes: the NLP's output tube (2e-3), as
+  // re-evaluated here with the checker's own outputs.
+  CHECK(item(r, "plan output error at nodes").value <= 2e-3 + 1e-6);
+}
+
+// Tracking means the output error follows the commanded error dynamics ë + k_d ė + k_p e = 0 from
+// its value at the domain's start (closed form, all damping cases, in the checker). Moving the
+// SS start coefficient of p̄_com − p_stance x by 1 mm starts SS 1 mm off the Bézier: the start
+// error is reported (informational) and the closed loop matches the closed form to integration
+// accuracy, so "tracking SS" still passes; the plan checks carry the consequence.
+TEST(GaitChecker, TrackingIsTheCommandedErrorDynamicsFromTheStartError) {
+  auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
+  t->alpha_ss[0][0] += 1e-3;
+  const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
+  CHECK(r.status == host_sim::GaitCheckStatus::kOk);
+  DOUBLES_EQUAL(1e-3, item(r, "output error at SS start").value, 5e-5);
+  CHECK(item(r, "output error at SS start").where == "com-stance x");
+  CHECK(item(r, "tracking SS").value < 1e-6);
+  // The baseline's residual is at round-off.
+  CHECK(item(baseline(gaits::kGaitSteppingSimple), "tracking SS").value < 1e-9);
+}
+
+// Every gait of the baked library (gaits/gait_library.hpp) passes too: the walking controller
+// blends these.
+TEST(GaitChecker, PassesEveryBakedLibraryGait) {
+  CHECK(gaits::kGaitLibraryPlans.num_tables > 0);
+  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
+    const host_sim::GaitCheckReport r = baseline(gaits::kGaitLibraryPlans.tables[i]);
+    CHECK_TEXT(r.pass, failing_items(r).c_str());
+  }
 }
 
 IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
@@ -127,7 +158,7 @@ IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
 // The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.01 rad further forward
 // in DS (the interior Bézier coefficients, so DS still meets SS) unloads the right foot early;
 // the checker lifts it there (f_z = 0 to the bisection's precision, never a pull on the ground)
-// and reports how early (measured: 4 ms).
+// and reports how early (measured: 6.8 ms on the current table).
 TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
   auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
   for (int c = 1; c + 1 < gaits::kBezierCoefficients; ++c) t->alpha_ds[5][c] += 0.01;
@@ -137,7 +168,7 @@ TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
   const host_sim::GaitCheckItem& early = item(r, "lift before plan");
   CHECK_FALSE(early.pass());
   DOUBLES_EQUAL(t->ds_duration_s - r.lift_time_s, early.value, 1e-12);
-  CHECK(early.value > 3e-3 && early.value < 5e-3);
+  CHECK(early.value > 5e-3 && early.value < 9e-3);
   DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
 }
 

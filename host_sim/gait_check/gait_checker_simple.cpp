@@ -1,0 +1,10 @@
+// The checker's simple-model instantiation (see gait_checker_impl.hpp for why it is a file of its own).
+#include "host_sim/gait_check/gait_checker_impl.hpp"
+
+namespace host_sim {
+
+GaitCheckReport check_simple_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config) {
+  return check_gait_of_model<CassieModelKind::kSimple>(table, config);
+}
+
+}  // namespace host_sim

@@ -102,7 +102,10 @@ void control_task() {
   ++g_output.commands_sent;
 }
 
-void on_task_overrun_fault(int /*task_index*/) { supervisor_raise(g_supervisor, Fault::kTaskOverrun); }
+// The scheduler counts every overrun; only a backend with real deadlines makes them a fault.
+void on_task_overrun_fault(int /*task_index*/) {
+  if (hal::overruns_are_faults()) supervisor_raise(g_supervisor, Fault::kTaskOverrun);
+}
 
 // The task table. Order within a tick matters: input first, then the estimator (every 4th tick)
 // so that control on that tick uses an estimate from the very frame it acts on.

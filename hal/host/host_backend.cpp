@@ -57,6 +57,10 @@ uint32_t now_us() {
 
 uint32_t task_clock_us() { return now_us(); }
 
+// The in-process simulation's clock is simulated time, so a task can only overrun it if the
+// firmware itself is too slow for the target's budget: keep that a fault, as on the target.
+bool overruns_are_faults() { return true; }
+
 void wait_next_tick() {
   if (!g_sim) return;
   g_sim->step(g_pending_command, g_out);

@@ -53,6 +53,8 @@ void write_command(const CommandFrame& command) {
 uint32_t now_us() { return g_now_us; }
 uint32_t task_clock_us() { return g_now_us; }
 
+bool overruns_are_faults() { return true; }
+
 void wait_next_tick() {
   // Lockstep: the next tick starts at the next period boundary, or immediately if the previous
   // tick overran it.

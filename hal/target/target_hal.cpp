@@ -66,6 +66,8 @@ uint32_t now_us() {
 
 uint32_t task_clock_us() { return now_us(); }
 
+bool overruns_are_faults() { return true; }
+
 void wait_next_tick() {
   while (g_systick_ticks == g_ticks_consumed) asm volatile("wfi");
   const uint32_t now = g_systick_ticks;

@@ -207,6 +207,8 @@ uint32_t now_us() { return static_cast<uint32_t>(static_cast<uint64_t>(posix_udp
 
 uint32_t task_clock_us() { return static_cast<uint32_t>(static_cast<uint64_t>(posix_udp::thread_cpu_ns()) / 1000U); }
 
+bool overruns_are_faults() { return g_options.real_time; }
+
 void wait_next_tick() {
   if (g_fd < 0) return;
   if (!g_command_since_last_tick) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "gaits/optimizer/active_rank.hpp"
 
@@ -202,6 +203,12 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   nlp.eval_seconds = 0.0;
   nlp.eval_calls = 0;
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, result);
+  // Deterministic ordering: SCOTCH 7 orders with threads by default, and their interleaving
+  // changes the ordering, hence the factors' rounding, run to run (the full model's iterate after
+  // one iteration differed in every run). One thread makes it bit-identical and is no slower on
+  // this NLP (IPOPT 1.90 vs 1.97 s over the full model's first 30 iterations). SCOTCH reads the
+  // variable when it orders, i.e. inside OptimizeTNLP.
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
   const auto t0 = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(tnlp);
   result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,8 +1,7 @@
 #pragma once
-// IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with METIS
-// ordering (5; SCOTCH, 3, is as fast but not deterministic run to run here, PORD, 4, slower; the
-// default ordering is ≈ 15× slower per gait-design-facts), mumps_mem_percent 50, user scaling,
-// L-BFGS Hessian with 20 pairs.
+// IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with its
+// automatic ordering and single-threaded SCOTCH (deterministic), mumps_mem_percent 50, user
+// scaling, L-BFGS Hessian with 20 pairs.
 #include <string>
 #include <vector>
 
@@ -19,10 +18,13 @@ struct SolverOptions {
   double constr_viol_tol = 1e-6;
   int max_iter = 1000;
   int print_level = 5;  // IPOPT's per-iteration lines
-  // METIS: deterministic on the simple model (SCOTCH, 3, is not run to run here), but not on the
-  // full model's DS 32 / SS 20 KKT system, where two runs differ from the first iteration on
-  // (AMD, 0, and PORD, 4, agree there; an AMD full solve took over 10 minutes): docs/gaits.md.
-  int mumps_pivot_order = 5;
+  // MUMPS's automatic choice (7). Debian's sequential MUMPS has no METIS (5 falls back to the
+  // same choice); it picks AMF for the simple model's KKT system and SCOTCH for the full model's
+  // (identical iterates to forcing 2 and 3). SCOTCH runs single-threaded (solve_with_ipopt sets
+  // SCOTCH_PTHREAD_NUMBER=1), which makes both deterministic. Over the full model's first 30
+  // iterations IPOPT took 1.9 s with SCOTCH, 4.5 s with PORD (4), 6.3 s with AMF (2), 22.4 s with
+  // QAMD (6): docs/gaits.md.
+  int mumps_pivot_order = 7;
   bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;

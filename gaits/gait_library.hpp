@@ -43,7 +43,7 @@ constexpr int kMaxGaitLibraryEntries = 64;  // fixed bound of every loop over a 
 // Flash budget of the baked library: 64 KiB of the target's 2048 KiB flash
 // (linker/cortex_m7_mps2_an500.ld, FLASH LENGTH = 2048K; the whole image was 114 KB of text when
 // the library was added), so the library can grow to the full kMaxGaitLibraryEntries grid
-// (64 × 872 B + descriptor = 55.8 KB). The baked 7-entry library is 6116 B. Until the controller
+// (64 × 872 B + descriptor = 55.8 KB). The baked 3-entry library is 2632 B. Until the controller
 // references kGaitLibrary the linker's --gc-sections leaves it out of the image.
 constexpr std::size_t kGaitLibraryFlashBudget_bytes = 64u * 1024u;
 

@@ -5,8 +5,9 @@
 # tables are only ever replaced by optimal ones. Review `git diff gaits/` before committing.
 set -euo pipefail
 bin=build/host
-"$bin/gait-opt" --model simple --quiet --table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple
 "$bin/gait-opt" --model full --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
-"$bin/gait-library" --out gaits/gait_library_table.cpp
+# The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both.
+"$bin/gait-library" --out gaits/gait_library_table.cpp \
+  --stepping-table gaits/gait_table_stepping_simple.cpp kGaitSteppingSimple
 make --no-print-directory -s "$bin/gait-check"
 "$bin/gait-check"

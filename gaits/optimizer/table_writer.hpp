@@ -8,7 +8,9 @@
 
 namespace gaits::opt {
 
-bool write_gait_table(const GaitSolution& s, const std::string& symbol, const std::string& path);
+// `generator` names the program in the file's first line.
+bool write_gait_table(const GaitSolution& s, const std::string& symbol, const std::string& path,
+                      const std::string& generator = "build/host/gait-opt");
 
 // The brace initializer of one GaitTable (no trailing ';'), `name` its name field; shared with the
 // library writer. False if the solution does not fit the table's fixed sizes.

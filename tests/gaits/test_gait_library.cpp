@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "gaits/gait_library.hpp"
+#include "gaits/gait_tables.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -228,6 +229,27 @@ TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
     for (int o = 0; o < kSsOutputs; ++o)
       for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ss[o][k], t.alpha_ss[o][k]));
   }
+}
+
+// The stepping-in-place gait is the simple library's vx = 0 entry (`make gaits` writes both from
+// one solve: gait-library --stepping-table): every number of the two tables agrees bit for bit.
+TEST(GaitLibrary, SteppingSimpleGaitIsTheLibraryEntryAtZeroSpeed) {
+  const GaitLibrary& lib = gaits::kGaitLibrary;
+  const gaits::GaitTable& a = gaits::kGaitSteppingSimple;
+  const gaits::GaitTable* b = nullptr;
+  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
+    if (gaits::kGaitLibraryPlans.tables[i].vx_mps == 0.0) b = &gaits::kGaitLibraryPlans.tables[i];
+  }
+  CHECK(lib.model == gaits::GaitModel::kSimple);
+  CHECK(b != nullptr);
+  CHECK(a.model == b->model && a.num_coordinates == b->num_coordinates);
+  LONGS_EQUAL(a.num_ds_nodes, b->num_ds_nodes);
+  LONGS_EQUAL(a.num_ss_nodes, b->num_ss_nodes);
+  CHECK(same_bits(a.ds_duration_s, b->ds_duration_s) && same_bits(a.ss_duration_s, b->ss_duration_s));
+  CHECK(std::memcmp(a.alpha_ds, b->alpha_ds, sizeof a.alpha_ds) == 0);
+  CHECK(std::memcmp(a.alpha_ss, b->alpha_ss, sizeof a.alpha_ss) == 0);
+  CHECK(std::memcmp(a.nodes, b->nodes, sizeof a.nodes) == 0);
+  CHECK(same_bits(a.cost, b->cost));
 }
 
 TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVx) {

@@ -2,7 +2,7 @@
 // library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
 //   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.4] [--vx-step 0.2]
 //                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--no-fallback]
-//                           [--cold] [--dry-run] [--verbose]
+//                           [--cold] [--dry-run] [--verbose] [--stepping-table FILE SYMBOL]
 //
 // vx = 0 is solved from the cold (standing) guess; the grid is then walked outward in both
 // directions, each speed warm-started from its solved neighbour. If a speed does not converge,
@@ -12,6 +12,8 @@
 // violation 1e-8 three times, and cold it is optimal after 355 iterations). The table
 // is written only if every grid speed is optimal (exit 1 otherwise). --cold solves every speed
 // from the cold guess instead (to measure what the warm start buys); --dry-run writes nothing.
+// --stepping-table also writes the vx = 0 solve as a stand-alone GaitTable (FILE, symbol SYMBOL):
+// the stepping-in-place gait is the library's vx = 0 entry, so `make gaits` solves it once.
 //
 // Measured on the simple model (the default; output tube, 2026-12-13): vx = 0 cold 235 iterations,
 // 0.2 and 0.4 warm 208 and 205, −0.2 532, 0.6 410; 0.8 failed warm, bridged and with 6000
@@ -33,6 +35,7 @@
 #include "gaits/gait_library.hpp"
 #include "gaits/optimizer/gait_solve.hpp"
 #include "gaits/optimizer/library_writer.hpp"
+#include "gaits/optimizer/table_writer.hpp"
 
 namespace {
 
@@ -109,7 +112,7 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
 int main(int argc, char** argv) {
   // The simple model by default: its stepping gait passes the independent checker (docs/gaits.md);
   // the full model's does not yet.
-  std::string model = "simple", out = "gaits/gait_library_table.cpp";
+  std::string model = "simple", out = "gaits/gait_library_table.cpp", stepping_file, stepping_symbol;
   // The grid where every entry passes the independent checker and neighbours stay close
   // (docs/gaits.md: solved on −0.4 … 0.8, the entries at −0.4, 0.6 and 0.8 m/s leave the checker on
   // pelvis roll with the simple model's SS 10 grid; −0.2 passes it, but its DS pelvis pitch starts
@@ -136,10 +139,15 @@ int main(int argc, char** argv) {
     else if (a == "--cold") cold = true;
     else if (a == "--dry-run") dry_run = true;
     else if (a == "--verbose") run.options.print_level = 5;
-    else {
+    else if (a == "--stepping-table" && i + 2 < argc) {
+      stepping_file = argv[++i];
+      stepping_symbol = argv[++i];
+      continue;  // an output path, not a setting: not part of the recorded command
+    } else {
       std::fprintf(stderr,
                    "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--out FILE]\n"
-                   "          [--max-iter N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n",
+                   "          [--max-iter N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
+                   "          [--stepping-table FILE SYMBOL]\n",
                    argv[0]);
       return 2;
     }
@@ -204,5 +212,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("wrote %s\n", out.c_str());
+  if (!stepping_file.empty()) {
+    if (!write_gait_table(sol[z], stepping_symbol, stepping_file, "build/host/gait-library")) {
+      std::fprintf(stderr, "cannot write %s\n", stepping_file.c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%s: the vx = 0 entry)\n", stepping_file.c_str(), stepping_symbol.c_str());
+  }
   return 0;
 }

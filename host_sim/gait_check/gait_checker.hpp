@@ -17,8 +17,9 @@
 //   J_y v̇ + J̇_y v = B̈_α − k_d (ẏ − Ḃ_α) − k_p (y − B_α)       (output dynamics, paper eq. fcl)
 // with J_c the domain's rows of dynamics::cassie_domain_constraints (sole contacts and the loop
 // rows) and y the domain's outputs of gaits/gait_table.hpp (undeflected leg). In SS the system is
-// square; in DS u is the torque closest to the table's (linearly interpolated between nodes) that
-// satisfies the 6 output rows (equality-constrained least squares) and, in the full model, a 7th
+// square; in DS u is the torque closest to the table's (linearly interpolated between nodes), each
+// motor's change measured against its torque limit, that satisfies the 6 output rows
+// (equality-constrained weighted least squares) and, in the full model, a 7th
 // row: the right sole's normal force follows the plan's (linearly interpolated), so the load
 // leaves the lifting foot as planned (see evaluate() for why not in the simple model).
 //

@@ -104,6 +104,7 @@ struct Checker {
   dynamics::CassieConstraintGeometry geometry;
   cassie::SpringConfig springs = cassie::kSpringsMujoco;
   Eigen::Matrix<double, kNv, kMotors> B;
+  VecU torque_weight_inv;      // DS torque choice: (limit_m / largest limit)², see evaluate()
   double gamma_target[kNcDs];  // Γ* of the DS rows (sole poses at node 0, loops 0)
   double joint_lo[kNv], joint_hi[kNv];
   bool joint_limited[kNv];
@@ -134,6 +135,14 @@ struct Checker {
     if (s != dynamics::ModelStatus::kOk) return false;
     geometry = dynamics::make_cassie_constraint_geometry();
     B = dynamics::cassie_actuation_matrix<kKind>();
+    {
+      double max_limit = 0.0;
+      for (int m = 0; m < kMotors; ++m) {
+        torque_weight_inv(m) = cassie::joint_torque_limit_Nm(cassie::kLegActuators[m % 5]);
+        max_limit = std::max(max_limit, torque_weight_inv(m));
+      }
+      for (int m = 0; m < kMotors; ++m) torque_weight_inv(m) = std::pow(torque_weight_inv(m) / max_limit, 2);
+    }
     for (int j = 0; j < kJ; ++j) {
       if constexpr (kFull) {
         full_joint[j] = j;
@@ -408,7 +417,14 @@ struct Checker {
         ++col;
       }
     } else {
-      // min |u − u_table|² subject to G u = g:  u = u_t + Gᵀ (G Gᵀ)⁻¹ (g − G u_t).
+      // min Σ_m ((u_m − u_table,m) / limit_m)² subject to G u = g, with W⁻¹ = diag(limit_m²)
+      // (normalised by the largest): u = u_t + W⁻¹ Gᵀ (G W⁻¹ Gᵀ)⁻¹ (g − G u_t). Each motor gives
+      // up the same fraction of its range to the output rows. With unit weights the correction
+      // spread evenly in N·m, and the lifting foot's toe motor (limit 45 N·m against 195.2 for the
+      // knee), which sets that sole's pitch moment, moved by tenths of a N·m in the last DS step,
+      // where f_z → 0 leaves the ZMP no room: excess 0.265 N·m on the full table (tolerance 0.08);
+      // with the normalised weights 0.019 (the simple table's checks moved by < 0.01 of their
+      // margins).
       const VecU u_ref = table_torque(t);
       if constexpr (kFull) {
         // The lifting (right) sole's normal force follows the plan's, linearly interpolated between
@@ -426,13 +442,15 @@ struct Checker {
         ga.template head<kOut>() = g;
         Ga.row(kOut) = lambda_u.row(kLiftRow);
         ga(kOut) = table_right_normal_force(t) - lambda0(kLiftRow);
-        const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt_G(Ga * Ga.transpose());
+        const Eigen::Matrix<double, kMotors, kRows> WGt = torque_weight_inv.asDiagonal() * Ga.transpose();
+        const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt_G(Ga * WGt);
         if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
-        s.u = u_ref + Ga.transpose() * llt_G.solve(ga - Ga * u_ref);
+        s.u = u_ref + WGt * llt_G.solve(ga - Ga * u_ref);
       } else {
-        const Eigen::LLT<Eigen::Matrix<double, kOut, kOut>> llt_G(G * G.transpose());
+        const Eigen::Matrix<double, kMotors, kOut> WGt = torque_weight_inv.asDiagonal() * G.transpose();
+        const Eigen::LLT<Eigen::Matrix<double, kOut, kOut>> llt_G(G * WGt);
         if (llt_G.info() != Eigen::Success) return GaitCheckStatus::kOutputsSingular;
-        s.u = u_ref + G.transpose() * llt_G.solve(g - G * u_ref);
+        s.u = u_ref + WGt * llt_G.solve(g - G * u_ref);
       }
     }
     s.lambda = lambda0 + lambda_u * s.u;
@@ -674,27 +692,25 @@ struct Checker {
       }
       bool lifted = false;
       if (kLiftGuard && n > 0 && s1.lambda(kLiftRow) < 0.0 && s_prev.lambda(kLiftRow) >= 0.0) {
-        // The force crossed zero during the last step: bisect its length h ∈ (0, dt].
+        // The force crossed zero during the last step: bisect its length h ∈ (0, dt]. Each trial
+        // restarts from the step's start state and ends evaluated at t − dt + length_s (in s1).
+        const double t_step = t - dt;
+        auto step_from_start = [&](double length_s) {
+          q = q_prev;
+          v = v_prev;
+          GaitCheckStatus r = rk4_step<kDom, kOut>(q, v, t_step, length_s, dom, s_prev);
+          if (r == GaitCheckStatus::kOk) r = evaluate<kDom, kOut>(q, v, t_step + length_s, dom, s1);
+          if (r != GaitCheckStatus::kOk) report.failure_time_s = t_step + length_s;
+          return r;
+        };
         double lo = 0.0, hi = dt;
         for (int b = 0; b < kLiftBisections; ++b) {
           const double mid = 0.5 * (lo + hi);
-          q = q_prev;
-          v = v_prev;
-          if ((st = rk4_step<kDom, kOut>(q, v, t - dt, mid, dom, s_prev)) != GaitCheckStatus::kOk ||
-              (st = evaluate<kDom, kOut>(q, v, t - dt + mid, dom, s1)) != GaitCheckStatus::kOk) {
-            report.failure_time_s = t - dt + mid;
-            return st;
-          }
+          if ((st = step_from_start(mid)) != GaitCheckStatus::kOk) return st;
           (s1.lambda(kLiftRow) < 0.0 ? hi : lo) = mid;
         }
-        q = q_prev;
-        v = v_prev;
-        if ((st = rk4_step<kDom, kOut>(q, v, t - dt, lo, dom, s_prev)) != GaitCheckStatus::kOk ||
-            (st = evaluate<kDom, kOut>(q, v, t - dt + lo, dom, s1)) != GaitCheckStatus::kOk) {
-          report.failure_time_s = t - dt + lo;
-          return st;
-        }
-        t = t - dt + lo;
+        if ((st = step_from_start(lo)) != GaitCheckStatus::kOk) return st;
+        t = t_step + lo;
         lifted = true;
       }
       check_contacts(s1.lambda.data(), num_feet, t);

@@ -150,6 +150,8 @@ TEST(GaitChecker, PassesEveryBakedLibraryGait) {
   }
 }
 
+// Ignored until it passes: the full table (DS 32 / SS 20) fails one check, the swing tarsus rate
+// 0.542 rad/s off the plan at t = 0.37 s against 0.5 (docs/gaits.md, the checker's findings).
 IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingFull);
   CHECK_TEXT(r.pass, failing_items(r).c_str());

@@ -43,11 +43,12 @@ uint32_t now_us();
 uint32_t task_clock_us();
 
 // Whether a task over its budget has missed a real deadline, and so is a fault (the supervisor's
-// kTaskOverrun) rather than only a count. True on the target, in UDP real-time mode, and in replay
-// (whose scripted clock stands in for the target's); false in UDP lockstep, where the simulator
-// waits for every command: there a long run costs no deadline, and on a virtual machine the thread
-// CPU time also holds time the hypervisor gave to others (measured: 2 ms "runs" of the 150 µs control task
-// escalated a CI run to DAMPING). Overruns are counted and reported on every backend.
+// kTaskOverrun) rather than only a count. True on the target, in UDP real-time mode, in replay
+// (whose scripted clock stands in for the target's) and in the host simulation; false in UDP
+// lockstep, where the simulator waits for every command: there a long run costs no deadline, and
+// on a virtual machine the thread CPU time also holds time the hypervisor gave to others
+// (measured: 2 ms "runs" of the 150 µs control task escalated a CI run to DAMPING). Overruns are
+// counted and reported on every backend.
 bool overruns_are_faults();
 
 // Blocks until the next base tick.

@@ -22,9 +22,9 @@
 //                       tick takes the newest reply that arrived meanwhile.
 // Either way a tick whose firmware wrote no command re-sends the last one, so the peer never
 // starves. Task overruns (thread CPU time over budget) are counted in both modes and are a fault
-// only in real time (hal::overruns_are_faults). A lost link is the firmware's business: its stale-frame limit (20 ticks = 10 ms
-// without a valid frame → kSensorStale → FAULT_STOP, zero torque; firmware/firmware.cpp) is the
-// protocol's 10 ms safe-mode timeout.
+// only in real time (hal::overruns_are_faults). A lost link is the firmware's business: its
+// stale-frame limit (20 ticks = 10 ms without a valid frame → kSensorStale → FAULT_STOP, zero
+// torque; firmware/firmware.cpp) is the protocol's 10 ms safe-mode timeout.
 #include <cstdint>
 
 #include "hal/cassie_udp/datagram.hpp"

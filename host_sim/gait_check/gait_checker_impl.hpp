@@ -819,26 +819,29 @@ struct Checker {
   // domain's start keeps y ≡ 0. What is left is the collocation error of the trapezoidal rule,
   // which the closed loop cannot follow: it is the first thing to look at when the executed
   // motion leaves the plan (informational).
+  // y^a(q_k) − B_α(t_k) at one node's own state, in the domain's outputs.
+  template <CassieDomain kDom, int kOut>
+  GaitCheckStatus node_output_residual(const gaits::GaitNode& n, const Domain& dom, const char* const* names) {
+    VecQ q;
+    VecV v;
+    table_to_model(n.x, n.xd, q, v);
+    Sample<dynamics::cassie_domain_rows(kDom)> s;
+    const GaitCheckStatus st = evaluate<kDom, kOut>(q, v, n.t_s, dom, s);
+    for (int o = 0; o < kOut && st == GaitCheckStatus::kOk; ++o) {
+      plan_residual.update(std::fabs(s.y[o] - s.y_des[o]), n.t_s, names[o], "");
+    }
+    return st;
+  }
+
   GaitCheckStatus plan_output_residual() {
     const Domain ds{false, gaits::kDsOutputs, table.alpha_ds, table.ds_duration_s, 0.0};
     const Domain ss{true, gaits::kSsOutputs, table.alpha_ss, table.ss_duration_s, table.ds_duration_s};
     for (int k = 0; k < table.num_ds_nodes + table.num_ss_nodes; ++k) {
       const gaits::GaitNode& n = table.nodes[k];
-      VecQ q;
-      VecV v;
-      table_to_model(n.x, n.xd, q, v);
-      GaitCheckStatus st;
-      if (k < table.num_ds_nodes) {
-        Sample<dynamics::cassie_domain_rows(CassieDomain::kDoubleSupport)> s;
-        st = evaluate<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(q, v, n.t_s, ds, s);
-        for (int o = 0; o < gaits::kDsOutputs && st == GaitCheckStatus::kOk; ++o)
-          plan_residual.update(std::fabs(s.y[o] - s.y_des[o]), n.t_s, kDsOutputNames[o], "");
-      } else {
-        Sample<dynamics::cassie_domain_rows(CassieDomain::kSingleSupportLeft)> s;
-        st = evaluate<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(q, v, n.t_s, ss, s);
-        for (int o = 0; o < gaits::kSsOutputs && st == GaitCheckStatus::kOk; ++o)
-          plan_residual.update(std::fabs(s.y[o] - s.y_des[o]), n.t_s, kSsOutputNames[o], "");
-      }
+      const GaitCheckStatus st =
+          k < table.num_ds_nodes
+              ? node_output_residual<CassieDomain::kDoubleSupport, gaits::kDsOutputs>(n, ds, kDsOutputNames)
+              : node_output_residual<CassieDomain::kSingleSupportLeft, gaits::kSsOutputs>(n, ss, kSsOutputNames);
       if (st != GaitCheckStatus::kOk) {
         report.failure_time_s = n.t_s;
         return st;

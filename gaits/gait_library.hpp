@@ -73,10 +73,11 @@ extern const GaitLibrary kGaitLibrary;
 // The full table of every library gait (nominal node trajectory, bounds, solver metadata), one per
 // entry in the same order, from the same solve: what the independent checker
 // (host_sim/gait_check/) and the plan-versus-execution figures read. The firmware reads only
-// kGaitLibrary, so --gc-sections keeps these out of the target image.
+// kGaitLibrary, so --gc-sections keeps these out of the target image. The vx = 0 plan of the
+// simple library is kGaitSteppingSimple itself (one solve, one table: gaits/gait_tables.hpp).
 struct GaitLibraryPlans {
   int num_tables;
-  const GaitTable* tables;
+  const GaitTable* const* tables;
 };
 extern const GaitLibraryPlans kGaitLibraryPlans;
 

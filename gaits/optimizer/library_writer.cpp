@@ -26,8 +26,11 @@ bool consistent(const std::vector<GaitSolution>& s, const std::vector<LibraryEnt
 }  // namespace
 
 bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<LibraryEntryReport>& r,
-                        const std::string& command, const std::string& path) {
+                        const std::string& command, const std::string& path, int shared_index,
+                        const std::string& shared_symbol) {
   if (!consistent(s, r)) return false;
+  const bool shared = !shared_symbol.empty();
+  if (shared && (shared_index < 0 || shared_index >= static_cast<int>(s.size()))) return false;
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return false;
   const int n = static_cast<int>(s.size());
@@ -50,7 +53,7 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
                  r[static_cast<size_t>(i)].route.c_str(), g.settings_hash.c_str());
   }
   std::fprintf(f,
-               "#include \"gaits/gait_library.hpp\"\n\nnamespace gaits {\n\n"
+               "#include \"gaits/gait_library.hpp\"\n#include \"gaits/gait_tables.hpp\"\n\nnamespace gaits {\n\n"
                "namespace {\n\n"
                "const GaitLibraryEntry kGaitLibraryEntries[] = {\n");
   for (int i = 0; i < n; ++i) {
@@ -71,18 +74,28 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
     std::fprintf(f, "     }},\n");
   }
   std::fprintf(f, "};\n\n");
-  // The full tables (gaits/gait_library.hpp: for the checker and the figures, not the image).
+  // The full tables (gaits/gait_library.hpp: for the checker and the figures, not the image), and
+  // one pointer per entry, the shared entry's to its stand-alone table.
   std::fprintf(f, "const GaitTable kGaitLibraryTables[] = {\n");
   bool ok = true;
   for (int i = 0; i < n; ++i) {
+    if (shared && i == shared_index) continue;
     char name[64];
     std::snprintf(name, sizeof name, "kGaitLibrary[%d] vx %+.3f", i, s[static_cast<size_t>(i)].vx_mps);
     ok = write_gait_table_initializer(f, s[static_cast<size_t>(i)], name) && ok;
     std::fprintf(f, ",\n");
   }
+  std::fprintf(f, "};\n\nconst GaitTable* const kGaitLibraryTablePointers[] = {");
+  for (int i = 0, k = 0; i < n; ++i) {
+    if (shared && i == shared_index) {
+      std::fprintf(f, "%s&%s", i > 0 ? ", " : "", shared_symbol.c_str());
+    } else {
+      std::fprintf(f, "%s&kGaitLibraryTables[%d]", i > 0 ? ", " : "", k++);
+    }
+  }
   std::fprintf(f,
                "};\n\n"
-               "static_assert(sizeof(kGaitLibraryTables) / sizeof(kGaitLibraryTables[0]) ==\n"
+               "static_assert(sizeof(kGaitLibraryTablePointers) / sizeof(kGaitLibraryTablePointers[0]) ==\n"
                "              sizeof(kGaitLibraryEntries) / sizeof(kGaitLibraryEntries[0]), \"one table per entry\");\n\n"
                "constexpr int kNumEntries = static_cast<int>(sizeof(kGaitLibraryEntries) / sizeof(kGaitLibraryEntries[0]));\n"
                "static_assert(kNumEntries <= kMaxGaitLibraryEntries, \"too many entries\");\n"
@@ -90,7 +103,7 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
                "              \"the gait library exceeds its flash budget\");\n\n"
                "}  // namespace\n\n"
                "const GaitLibrary kGaitLibrary = {GaitModel::%s, kNumEntries, kGaitLibraryEntries};\n"
-               "const GaitLibraryPlans kGaitLibraryPlans = {kNumEntries, kGaitLibraryTables};\n\n"
+               "const GaitLibraryPlans kGaitLibraryPlans = {kNumEntries, kGaitLibraryTablePointers};\n\n"
                "}  // namespace gaits\n",
                s[0].model == "full" ? "kFull" : "kSimple");
   return std::fclose(f) == 0 && ok;

@@ -18,8 +18,12 @@ struct LibraryEntryReport {
 
 // `solutions` sorted by strictly increasing vx_mps, all of one model, all optimal; `reports` one
 // per solution in the same order. Returns false (and writes nothing) if these do not hold or the
-// file cannot be written. `command` is the command line that produced the file.
+// file cannot be written. `command` is the command line that produced the file. If
+// `shared_symbol` is not empty, entry `shared_index`'s full table is not written here: its plan
+// points at that GaitTable (declared in gaits/gait_tables.hpp, written by write_gait_table from
+// the same solution), so the data is generated once.
 bool write_gait_library(const std::vector<GaitSolution>& solutions, const std::vector<LibraryEntryReport>& reports,
-                        const std::string& command, const std::string& path);
+                        const std::string& command, const std::string& path, int shared_index = -1,
+                        const std::string& shared_symbol = "");
 
 }  // namespace gaits::opt

@@ -15,7 +15,11 @@
 
 int main(int argc, char** argv) {
   std::vector<const gaits::GaitTable*> tables = {&gaits::kGaitSteppingSimple, &gaits::kGaitSteppingFull};
-  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) tables.push_back(&gaits::kGaitLibraryPlans.tables[i]);
+  // Library plans that are one of the stepping tables (the simple library's vx = 0) are checked once.
+  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
+    const gaits::GaitTable* t = gaits::kGaitLibraryPlans.tables[i];
+    if (t != &gaits::kGaitSteppingSimple && t != &gaits::kGaitSteppingFull) tables.push_back(t);
+  }
   host_sim::GaitCheckConfig config;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--step-ms") == 0 && i + 1 < argc) {

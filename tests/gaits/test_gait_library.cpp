@@ -220,7 +220,7 @@ TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
   LONGS_EQUAL(lib.num_entries, gaits::kGaitLibraryPlans.num_tables);
   for (int i = 0; i < lib.num_entries; ++i) {
     const GaitLibraryEntry& e = lib.entries[i];
-    const gaits::GaitTable& t = gaits::kGaitLibraryPlans.tables[i];
+    const gaits::GaitTable& t = *gaits::kGaitLibraryPlans.tables[i];
     CHECK(t.model == lib.model);
     CHECK(same_bits(e.vx_mps, t.vx_mps) && same_bits(e.vy_mps, t.vy_mps));
     CHECK(same_bits(e.ds_duration_s, t.ds_duration_s) && same_bits(e.ss_duration_s, t.ss_duration_s));
@@ -232,24 +232,17 @@ TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
 }
 
 // The stepping-in-place gait is the simple library's vx = 0 entry (`make gaits` writes both from
-// one solve: gait-library --stepping-table): every number of the two tables agrees bit for bit.
-TEST(GaitLibrary, SteppingSimpleGaitIsTheLibraryEntryAtZeroSpeed) {
+// one solve: gait-library --stepping-table), and its plan is that very table; with
+// EveryEntryIsItsCheckedTable, the entry the firmware blends at vx = 0 is the checked stepping gait.
+TEST(GaitLibrary, SteppingSimpleGaitIsTheLibraryPlanAtZeroSpeed) {
   const GaitLibrary& lib = gaits::kGaitLibrary;
-  const gaits::GaitTable& a = gaits::kGaitSteppingSimple;
-  const gaits::GaitTable* b = nullptr;
-  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
-    if (gaits::kGaitLibraryPlans.tables[i].vx_mps == 0.0) b = &gaits::kGaitLibraryPlans.tables[i];
-  }
   CHECK(lib.model == gaits::GaitModel::kSimple);
-  CHECK(b != nullptr);
-  CHECK(a.model == b->model && a.num_coordinates == b->num_coordinates);
-  LONGS_EQUAL(a.num_ds_nodes, b->num_ds_nodes);
-  LONGS_EQUAL(a.num_ss_nodes, b->num_ss_nodes);
-  CHECK(same_bits(a.ds_duration_s, b->ds_duration_s) && same_bits(a.ss_duration_s, b->ss_duration_s));
-  CHECK(std::memcmp(a.alpha_ds, b->alpha_ds, sizeof a.alpha_ds) == 0);
-  CHECK(std::memcmp(a.alpha_ss, b->alpha_ss, sizeof a.alpha_ss) == 0);
-  CHECK(std::memcmp(a.nodes, b->nodes, sizeof a.nodes) == 0);
-  CHECK(same_bits(a.cost, b->cost));
+  int at_zero = -1;
+  for (int i = 0; i < lib.num_entries; ++i) {
+    if (lib.entries[i].vx_mps == 0.0) at_zero = i;
+  }
+  CHECK(at_zero >= 0);
+  CHECK(gaits::kGaitLibraryPlans.tables[at_zero] == &gaits::kGaitSteppingSimple);
 }
 
 TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVx) {

@@ -12,8 +12,9 @@
 // violation 1e-8 three times, and cold it is optimal after 355 iterations). The table
 // is written only if every grid speed is optimal (exit 1 otherwise). --cold solves every speed
 // from the cold guess instead (to measure what the warm start buys); --dry-run writes nothing.
-// --stepping-table also writes the vx = 0 solve as a stand-alone GaitTable (FILE, symbol SYMBOL):
-// the stepping-in-place gait is the library's vx = 0 entry, so `make gaits` solves it once.
+// --stepping-table also writes the vx = 0 solve as a stand-alone GaitTable (FILE, symbol SYMBOL),
+// which the library's vx = 0 plan then points at: the stepping-in-place gait is the library's
+// vx = 0 entry, so `make gaits` solves it once and the tables hold it once.
 //
 // Measured on the simple model (the default; output tube, 2026-12-13): vx = 0 cold 235 iterations,
 // 0.2 and 0.4 warm 208 and 205, −0.2 532, 0.6 410; 0.8 failed warm, bridged and with 6000
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
     else if (a == "--stepping-table" && i + 2 < argc) {
       stepping_file = argv[++i];
       stepping_symbol = argv[++i];
-      continue;  // an output path, not a setting: not part of the recorded command
+      command += " " + a + " " + stepping_file + " " + stepping_symbol;
+      continue;
     } else {
       std::fprintf(stderr,
                    "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--out FILE]\n"
@@ -207,7 +209,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (dry_run) return 0;
-  if (!write_gait_library(sol, rep, command, out)) {
+  if (!write_gait_library(sol, rep, command, out, static_cast<int>(z), stepping_symbol)) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;
   }

@@ -145,7 +145,7 @@ TEST(GaitChecker, TrackingIsTheCommandedErrorDynamicsFromTheStartError) {
 TEST(GaitChecker, PassesEveryBakedLibraryGait) {
   CHECK(gaits::kGaitLibraryPlans.num_tables > 0);
   for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
-    const host_sim::GaitCheckReport r = baseline(gaits::kGaitLibraryPlans.tables[i]);
+    const host_sim::GaitCheckReport r = baseline(*gaits::kGaitLibraryPlans.tables[i]);
     CHECK_TEXT(r.pass, failing_items(r).c_str());
   }
 }

@@ -63,6 +63,7 @@ GaitSettings default_gait_settings(CassieModelKind kind) {
   if (kind == CassieModelKind::kFull) {
     s.ds_intervals = 32;
     s.ss_intervals = 20;
+    s.swing_spring_max_accel_radps2 = 5.0;
   }
   return s;
 }
@@ -85,6 +86,10 @@ std::string GaitSettings::hash() const {
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " swing pitch %.17g tube %.17g %.17g", swing_pitch_max_rad, output_tube,
                   output_rate_tube);
+  }
+  if (swing_spring_max_accel_radps2 != 0.0) {  // appended so older hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " swing spring accel %.17g", swing_spring_max_accel_radps2);
   }
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {
@@ -232,6 +237,15 @@ void GaitProblem<kKind>::build() {
     // takes the ankle moment, and 9 motors for 9 outputs make the output controller square.
     n.x_lo[v.u + kStanceToeMotor] = n.x_hi[v.u + kStanceToeMotor] = 0.0;
     n.x0[v.lambda + 2] = weight_N;
+    if (st.swing_spring_max_accel_radps2 > 0.0) {
+      for (int j = 0; j < GM::kJointsPerLeg; ++j) {
+        const int joint = full_joint<kKind>(j);
+        if (joint != cassie::kShin && joint != cassie::kHeelSpring) continue;
+        const int i = GM::leg_index(1, j);
+        n.x_lo[v.xdd + i] = -st.swing_spring_max_accel_radps2;
+        n.x_hi[v.xdd + i] = st.swing_spring_max_accel_radps2;
+      }
+    }
     ss_nodes.push_back(v);
   }
   for (const NodeVars& v : ds_nodes) {

@@ -96,6 +96,17 @@ struct GaitSettings {
   double max_base_rate_radps = 5.0;
   double max_passive_rate_radps = 30.0;
   double max_acceleration = 500.0;   // bound on every ẍ entry (keeps early iterates sane)
+  // Bound on the swing (right) leg's shin and heel spring accelerations at the SS nodes (full
+  // model; 0: off). The light, unloaded swing foot on its heel spring (1250 N·m/rad, damping 0 in
+  // the parameter table) is a stiff, nearly undamped mode that the trapezoidal rule at h = 20 ms
+  // cannot represent: unbounded, the plan's swing spring rate flipped sign from node to node while the
+  // executed spring rang at its own phase (docs/gaits.md, finding 7). Bounding ẍ makes the plan's
+  // swing springs follow their quasi-static deflection, which a smooth Bézier swing motion does not
+  // excite. Measured (build/host/gait-check, full model DS 32 / SS 20): off, the swing tarsus rate
+  // 0.542 rad/s off the plan (tolerance 0.5: fails); 20 rad/s², all checks pass, worst plan joint
+  // rate 0.37; 5 rad/s², worst 0.27 and base rates 0.31 instead of 0.47, for a cost of 24.87
+  // instead of 24.74.
+  double swing_spring_max_accel_radps2 = 0.0;
   std::string hash() const;          // FNV-1a of every setting, for the table metadata
 };
 
@@ -104,7 +115,8 @@ struct GaitSettings {
 // leg springs carry an 8 Hz mode of the body, which the trapezoidal rule at SS 10 (40 ms) does not
 // resolve; measured with build/host/gait-check (docs/gaits.md): plan base rates 2.1 rad/s off at
 // SS 10, 0.45 at SS 20; the lifting sole's ZMP excess 1.5 N·m at DS 16, 0.26 at DS 32. DS 48 / SS 24
-// found a worse optimum (cost 30.4 against 24.7, 667 s) that was no closer to passing.
+// found a worse optimum (cost 30.4 against 24.7, 667 s) that was no closer to passing. Its swing
+// springs are held quasi-static (swing_spring_max_accel_radps2 = 5).
 GaitSettings default_gait_settings(CassieModelKind kind);
 
 // Indices of one node's variables in the NLP vector.

@@ -5,6 +5,8 @@
 // rows (gaits/optimizer/active_rank.hpp).
 // --check runs IPOPT's derivative checker at the initial point (first order; second order too with
 // --exact-hessian) and no iterations.
+// --ds, --ss, --lift and --swing-spring-accel override the model's default settings
+// (gaits/optimizer/gait_problem.hpp has what each means and what was measured with it).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,10 +49,12 @@ int main(int argc, char** argv) {
       settings.lift_friction_mu = std::atof(argv[++i]);
     }
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
+    else if (a == "--swing-spring-accel" && i + 1 < argc) settings.swing_spring_max_accel_radps2 = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI] [--exact-hessian]\n"
                    "          [--seed-simple] [--quiet]\n"
                    "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
+                   "          [--swing-spring-accel RAD_PER_S2]\n"
                    "          [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }

@@ -87,9 +87,9 @@ TEST_GROUP(GaitChecker){};
 
 // At node 0 the state is the table's own: the controller's (u, λ) must reproduce the table's
 // torques and sole forces, which checks the outputs, the constrained dynamics and the torque
-// selection against the optimizer's solution without sharing its code. Measured: 8e-9 N m / 3e-8 N
-// (simple), 1.7e-3 N m / 1e-2 N (full: the mild Baumgarte term acts on the table's ~1e-6 loop
-// residuals through stiff rows; 1.8e-6 N m without it). Bounds 1e-2 N m / 0.1 N.
+// selection against the optimizer's solution without sharing its code. Measured (build/host/gait-check,
+// "node 0 ... vs table"): 6.9e-7 N m / 2.7e-6 N (simple), 3.2e-5 N m / 5.5e-5 N (full: the mild
+// Baumgarte term acts on the table's loop residuals, ≤ its max violation 9e-8, through stiff rows). Bounds 1e-2 N m / 0.1 N.
 TEST(GaitChecker, ControllerReproducesTheTableAtNodeZero) {
   for (const gaits::GaitTable* t : {&gaits::kGaitSteppingSimple, &gaits::kGaitSteppingFull}) {
     const host_sim::GaitCheckReport r = baseline(*t);
@@ -107,11 +107,7 @@ TEST(GaitChecker, ReportsABadTable) {
 }
 
 // The baked tables must pass (issue 6 acceptance). The simple table does (DS 16 intervals, the lift
-// as the event f_z = 0, the output tube and the swing pitch band). The full table (DS 32 / SS 20)
-// does not yet, by little: the lifting sole's ZMP excess reaches 0.26 N·m in the last DS interval
-// (tolerance 0.08: the moment does not vanish with f_z in closed loop) and the swing tarsus rate
-// 0.55 rad/s off the plan (tolerance 0.5), from the swing leg's springs (build/host/gait-check;
-// docs/gaits.md "What the checker found"). Enable when a regenerated full table passes.
+// as the event f_z = 0, the output tube and the swing pitch band).
 TEST(GaitChecker, PassesTheBakedSimpleTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingSimple);
   CHECK_TEXT(r.pass, failing_items(r).c_str());
@@ -150,11 +146,16 @@ TEST(GaitChecker, PassesEveryBakedLibraryGait) {
   }
 }
 
-// Ignored until it passes: the full table (DS 32 / SS 20) fails one check, the swing tarsus rate
-// 0.542 rad/s off the plan at t = 0.37 s against 0.5 (docs/gaits.md, the checker's findings).
-IGNORE_TEST(GaitChecker, PassesTheBakedFullTable) {
+// The full table (DS 32 / SS 20) passes with its swing springs held quasi-static (the NLP bounds
+// their accelerations; without that the swing tarsus rate was 0.54 rad/s off the plan against
+// 0.5: docs/gaits.md, findings 7 and 8). Its lift falls on the plan's too (the checker's DS law
+// makes the right sole's f_z follow the plan's).
+TEST(GaitChecker, PassesTheBakedFullTable) {
   const host_sim::GaitCheckReport r = baseline(gaits::kGaitSteppingFull);
   CHECK_TEXT(r.pass, failing_items(r).c_str());
+  DOUBLES_EQUAL(gaits::kGaitSteppingFull.ds_duration_s, r.lift_time_s, 1e-4);
+  DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
+  CHECK(item(r, "plan output error at nodes").value <= 2e-3 + 1e-6);
 }
 
 // The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.01 rad further forward

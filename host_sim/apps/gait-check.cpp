@@ -3,6 +3,7 @@
 // report per table, then a one-line verdict per table.
 // Usage: build/host/gait-check [--step-ms MS] [--baumgarte RAD_PER_S]
 //   exit status 0 only if every table passes (options: integrator convergence studies).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,15 +32,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  bool all_pass = true;
   std::vector<bool> passed;
   for (const gaits::GaitTable* t : tables) {
     const host_sim::GaitCheckReport report = host_sim::check_gait(*t, config);
     host_sim::print_gait_check_report(report, stdout);
     std::printf("\n");
     passed.push_back(report.pass);
-    all_pass = all_pass && report.pass;
   }
+  const bool all_pass = std::find(passed.begin(), passed.end(), false) == passed.end();
   for (size_t i = 0; i < tables.size(); ++i) std::printf("  %-4s %s\n", passed[i] ? "ok" : "FAIL", tables[i]->name);
   std::printf("gait-check: %s\n", all_pass ? "all tables pass" : "FAILED");
   return all_pass ? 0 : 1;

@@ -1,7 +1,7 @@
 // gait-library: solve the periodic step on a grid of forward speeds and bake the firmware's gait
 // library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
 //   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.4] [--vx-step 0.2]
-//                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--no-fallback]
+//                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--ds N] [--ss N] [--no-fallback]
 //                           [--cold] [--dry-run] [--verbose] [--stepping-table FILE SYMBOL]
 //
 // vx = 0 is solved from the cold (standing) guess; the grid is then walked outward in both
@@ -111,8 +111,8 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The simple model by default: its stepping gait passes the independent checker (docs/gaits.md);
-  // the full model's does not yet.
+  // The simple model by default: the walking controller's gaits; its solves are about 7× faster than the
+  // full model's (docs/gaits.md, Table 1).
   std::string model = "simple", out = "gaits/gait_library_table.cpp", stepping_file, stepping_symbol;
   // The grid where every entry passes the independent checker and neighbours stay close
   // (docs/gaits.md: solved on −0.4 … 0.8, the entries at −0.4, 0.6 and 0.8 m/s leave the checker on
@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   // 0.11 rad from vx = 0's, beyond GaitLibrary.BakedStartCoefficientsAreContinuousInVx's bound).
   double vx_min = 0.0, vx_max = 0.4, vx_step = 0.2;
   bool fallback = true, cold = false, dry_run = false;
+  int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
   run.options.exact_hessian = false;  // L-BFGS: what converges today
   run.options.print_level = 0;
@@ -136,6 +137,8 @@ int main(int argc, char** argv) {
     else if (a == "--vx-step" && has) vx_step = std::atof(argv[++i]);
     else if (a == "--out" && has) out = argv[++i];
     else if (a == "--max-iter" && has) run.options.max_iter = std::atoi(argv[++i]);
+    else if (a == "--ds" && has) ds_intervals = std::atoi(argv[++i]);
+    else if (a == "--ss" && has) ss_intervals = std::atoi(argv[++i]);
     else if (a == "--no-fallback") fallback = false;
     else if (a == "--cold") cold = true;
     else if (a == "--dry-run") dry_run = true;
@@ -148,7 +151,7 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--out FILE]\n"
-                   "          [--max-iter N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
+                   "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
                    "          [--stepping-table FILE SYMBOL]\n",
                    argv[0]);
       return 2;
@@ -162,6 +165,8 @@ int main(int argc, char** argv) {
   }
   run.kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
   run.settings = default_gait_settings(run.kind);
+  if (ds_intervals > 0) run.settings.ds_intervals = ds_intervals;
+  if (ss_intervals > 0) run.settings.ss_intervals = ss_intervals;
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0)) {
     std::fprintf(stderr, "need vx-step > 0 and vx-min <= 0 <= vx-max\n");
     return 2;

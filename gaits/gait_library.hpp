@@ -8,9 +8,9 @@
 // gaits/gait_library_table.cpp and checked in. A full GaitTable (35856 B with its nominal node
 // trajectory) is what the checker and the figures need; an entry here is 872 bytes.
 //
-// The checked-in library is the simple model's (its gaits pass the independent checker; the full
-// model's stepping gait does not yet: docs/gaits.md), over the forward speeds where every entry
-// passes it (GaitChecker.PassesEveryBakedLibraryGait).
+// The checked-in library is the simple model's (its solves are several times faster than the full
+// model's: docs/gaits.md, Table 1), over the forward speeds where every entry passes the
+// independent checker (GaitChecker.PassesEveryBakedLibraryGait).
 //
 // Lateral speed: the one-step orbit is closed through the mirroring relabelling (which negates y),
 // so the average lateral velocity over two steps is zero by construction; every entry has

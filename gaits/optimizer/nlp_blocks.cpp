@@ -128,46 +128,52 @@ void BlockNlp::jacobian_values(const double* x, double* values) const {
   }
 }
 
+void Block::hessian_columns(const double* z_in, const double* mu, double* H) const {
+  const int n = static_cast<int>(vars.size()), m = static_cast<int>(rows.size()), nl = n_nonlinear;
+  std::vector<double> z(z_in, z_in + n), f(m), J(static_cast<size_t>(m * n)), gp(n), gm(n);
+  auto gradient = [&](std::vector<double>& g) {
+    evaluate(z.data(), f.data(), J.data());
+    for (int c = 0; c < n; ++c) {
+      double s = 0.0;
+      for (int r = 0; r < m; ++r) s += mu[r] * J[r * n + c];
+      g[c] = s;
+    }
+  };
+  for (int j = 0; j < nl; ++j) {
+    const double zj = z[j];
+    const double eps = kHessianStep * std::max(1.0, std::fabs(zj));
+    z[j] = zj + eps;
+    gradient(gp);
+    z[j] = zj - eps;
+    gradient(gm);
+    z[j] = zj;
+    for (int a = 0; a < n; ++a) H[a * nl + j] = (gp[a] - gm[a]) / (2.0 * eps);
+  }
+}
+
 void BlockNlp::hessian_values(const double* x, double sigma, const double* mu, double* values) const {
   Timer t(eval_seconds, eval_calls);
   std::fill(values, values + hess_row.size(), 0.0);
   for (int i = 0; i < num_vars; ++i) {
     if (objective_hess_index[i] >= 0) values[objective_hess_index[i]] += sigma * objective_weight[i];
   }
-  std::vector<double> z, f, J, gp, gm, H;
+  std::vector<double> z, mu_b, H;
   for (size_t k = 0; k < blocks.size(); ++k) {
     const Block& b = *blocks[k];
     const int nl = b.n_nonlinear;
     if (nl == 0) continue;
     const int n = static_cast<int>(b.vars.size()), m = static_cast<int>(b.rows.size());
     bool any = false;
-    for (int r = 0; r < m; ++r) any = any || mu[b.rows[r]] != 0.0;
+    mu_b.resize(m);
+    for (int r = 0; r < m; ++r) {
+      mu_b[r] = mu[b.rows[r]];
+      any = any || mu_b[r] != 0.0;
+    }
     if (!any) continue;
     z.resize(n);
-    f.resize(m);
-    J.resize(static_cast<size_t>(m * n));
-    gp.resize(n);
-    gm.resize(n);
-    H.assign(static_cast<size_t>(n * nl), 0.0);
     for (int i = 0; i < n; ++i) z[i] = x[b.vars[i]];
-    auto gradient = [&](std::vector<double>& g) {
-      b.evaluate(z.data(), f.data(), J.data());
-      for (int c = 0; c < n; ++c) {
-        double s = 0.0;
-        for (int r = 0; r < m; ++r) s += mu[b.rows[r]] * J[r * n + c];
-        g[c] = s;
-      }
-    };
-    for (int j = 0; j < nl; ++j) {
-      const double zj = z[j];
-      const double eps = kHessianStep * std::max(1.0, std::fabs(zj));
-      z[j] = zj + eps;
-      gradient(gp);
-      z[j] = zj - eps;
-      gradient(gm);
-      z[j] = zj;
-      for (int a = 0; a < n; ++a) H[a * nl + j] = (gp[a] - gm[a]) / (2.0 * eps);
-    }
+    H.assign(static_cast<size_t>(n * nl), 0.0);
+    b.hessian_columns(z.data(), mu_b.data(), H.data());
     const std::vector<int>& idx = block_hess_index_[k];
     for (int j = 0; j < nl; ++j) {
       for (int a = 0; a < n; ++a) {

@@ -23,9 +23,12 @@
 // non-zero of H_b has at least one nonlinear index. The columns H_b[:, j], j < n_nonlinear, are
 // central differences of the AD gradient g(z) = J_b(z)ᵀ μ_b:
 //     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
-// whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative — exact for IPOPT's purposes. The
-// symmetric pairs within the nonlinear set are averaged. (Not covered by a test: only the first-
-// order derivatives are checked, by IPOPT's derivative checker in `make gait-selftest`.)
+// whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative. That is the generic fallback
+// (Block::hessian_columns); AD blocks compute the same columns exactly and far cheaper by
+// reverse-over-forward AD on a tape (gaits/optimizer/hessian_tape.hpp): K = kHessianDirections
+// columns per recording of the functor, against 2 · ⌈N / 24⌉ forward passes per column. The
+// symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_nlp_blocks.cpp
+// checks the tape against the differences on every block of both models' NLPs.
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 #include <algorithm>
@@ -36,9 +39,12 @@
 #include <utility>
 #include <vector>
 
+#include "gaits/optimizer/hessian_tape.hpp"
+
 namespace gaits::opt {
 
 constexpr double kHessianStep = 1e-5;
+constexpr int kHessianDirections = 8;
 constexpr int kSparsityProbes = 3;
 
 class Block {
@@ -49,6 +55,9 @@ class Block {
   int n_nonlinear = 0;
   // f (M) and, if J != nullptr, the dense Jacobian (M × N, row-major).
   virtual void evaluate(const double* z, double* f, double* J) const = 0;
+  // Columns 0 … n_nonlinear − 1 of ∇²(μᵀ f)(z), μ the multipliers of `rows`, into H (N × n_nonlinear,
+  // row-major). This one: central differences of the Jacobian (any block).
+  virtual void hessian_columns(const double* z, const double* mu, double* H) const;
 };
 
 // Block from a functor F with `static constexpr int kN, kM` and
@@ -88,6 +97,14 @@ class AdBlock final : public Block {
           J[r * kN + first + c] = fa[r].derivatives().size() > 0 ? fa[r].derivatives()(c) : 0.0;
         }
       }
+    }
+  }
+
+  // Exact columns by reverse-over-forward AD, kHessianDirections per recording.
+  void hessian_columns(const double* z, const double* mu, double* H) const override {
+    for (int j0 = 0; j0 < n_nonlinear; j0 += kHessianDirections) {
+      const int count = std::min(kHessianDirections, n_nonlinear - j0);
+      gaits::opt::hessian_columns<kHessianDirections>(f_, z, mu, j0, count, H, n_nonlinear);
     }
   }
 

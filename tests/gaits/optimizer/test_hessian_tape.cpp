@@ -1,0 +1,155 @@
+// The exact Hessian by reverse-over-forward AD on a tape (gaits/optimizer/hessian_tape.hpp) against
+// two independent references: closed-form second derivatives of elementary functions, and central
+// differences of the forward-mode AD gradient (Block::hessian_columns, the generic fallback) on
+// every nonlinear block of both models' gait NLPs.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gaits/optimizer/gait_problem.hpp"
+#include "gaits/optimizer/hessian_tape.hpp"
+#include "gaits/optimizer/nlp_blocks.hpp"
+#include "tests/support/test_harness_plugins.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+namespace {
+
+using gaits::opt::Block;
+using gaits::opt::CassieModelKind;
+
+// φ = μ0 (z0 z1 sin z2 + z0 / z1) + μ1 (atan2(z1, z0) + sqrt(z0² + z2²) exp z2)
+//   + μ2 (asin(0.3 z2) − acos(0.2 z0) z1 + cos(z0) log(z1) + |z2| z0): every operation of the tape.
+struct Elementary {
+  static constexpr int kN = 3, kM = 3;
+  template <class S>
+  void operator()(const S* z, S* f) const {
+    using std::abs, std::acos, std::asin, std::atan2, std::cos, std::exp, std::log, std::sin, std::sqrt;
+    f[0] = z[0] * z[1] * sin(z[2]) + z[0] / z[1];
+    f[1] = atan2(z[1], z[0]) + sqrt(z[0] * z[0] + z[2] * z[2]) * exp(z[2]);
+    f[2] = asin(0.3 * z[2]) - acos(0.2 * z[0]) * z[1] + cos(z[0]) * log(z[1]) + abs(z[2]) * z[0] - 2.0 / z[1] + (1.0 - z[0]);
+  }
+};
+
+// The same φ's Hessian in closed form, differentiated by hand term by term.
+void elementary_hessian(const double* z, const double* mu, double H[3][3]) {
+  const double x = z[0], y = z[1], w = z[2];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) H[i][j] = 0.0;
+  // f0 = x y sin w + x / y
+  H[0][1] += mu[0] * (std::sin(w) - 1.0 / (y * y));
+  H[0][2] += mu[0] * y * std::cos(w);
+  H[1][1] += mu[0] * 2.0 * x / (y * y * y);
+  H[1][2] += mu[0] * x * std::cos(w);
+  H[2][2] += mu[0] * -x * y * std::sin(w);
+  // f1 = atan2(y, x) + r e^w, r = sqrt(x² + w²)
+  const double q = x * x + y * y, r = std::sqrt(x * x + w * w), e = std::exp(w);
+  H[0][0] += mu[1] * (2.0 * x * y / (q * q) + e * w * w / (r * r * r));
+  H[0][1] += mu[1] * (y * y - x * x) / (q * q);
+  H[1][1] += mu[1] * -2.0 * x * y / (q * q);
+  H[0][2] += mu[1] * e * (x / r - x * w / (r * r * r));
+  H[2][2] += mu[1] * e * (r + 2.0 * w / r + x * x / (r * r * r));
+  // f2 = asin(0.3 w) − acos(0.2 x) y + cos x log y + |w| x − 2 / y + 1 − x
+  const double a = 0.3 * w, c = 0.2 * x;
+  H[2][2] += mu[2] * 0.09 * a / std::pow(1.0 - a * a, 1.5);
+  H[0][0] += mu[2] * (0.04 * c / std::pow(1.0 - c * c, 1.5) * y - std::cos(x) * std::log(y));
+  H[0][1] += mu[2] * (0.2 / std::sqrt(1.0 - c * c) - std::sin(x) / y);
+  H[1][1] += mu[2] * (-std::cos(x) / (y * y) - 4.0 / (y * y * y));
+  H[0][2] += mu[2] * (w < 0.0 ? -1.0 : 1.0);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j) H[i][j] = H[j][i];
+}
+
+struct Linear {
+  static constexpr int kN = 2, kM = 3;
+  template <class S>
+  void operator()(const S* z, S* f) const {
+    f[0] = S(4.0);
+    f[1] = z[0];
+    f[2] = 3.0 * z[0] - z[1] / 2.0;
+  }
+};
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+}  // namespace
+
+TEST_GROUP(HessianTape){};
+
+// All three columns at once (K = 8 ≥ 3) and one per recording (K = 1) equal the closed form.
+TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
+  const double points[3][3] = {{0.7, 1.3, 0.4}, {-0.5, 2.1, -0.8}, {1.9, 0.6, 1.1}};
+  const double mu[3] = {1.5, -0.7, 2.3};
+  for (const auto& z : points) {
+    double H_ref[3][3];
+    elementary_hessian(z, mu, H_ref);
+    double H8[9], H1[9];
+    gaits::opt::hessian_columns<8>(Elementary{}, z, mu, 0, 3, H8, 3);
+    for (int j = 0; j < 3; ++j) gaits::opt::hessian_columns<1>(Elementary{}, z, mu, j, 1, H1, 3);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        DOUBLES_EQUAL(H_ref[i][j], H8[i * 3 + j], 1e-12 * (1.0 + std::fabs(H_ref[i][j])));
+        DOUBLES_EQUAL(H_ref[i][j], H1[i * 3 + j], 1e-12 * (1.0 + std::fabs(H_ref[i][j])));
+      }
+    }
+  }
+}
+
+// Outputs that are constants (no tape node) or inputs themselves are handled.
+TEST(HessianTape, ConstantAndLinearOutputsHaveZeroHessian) {
+  const double z[2] = {0.3, -0.2}, mu[3] = {1.0, 2.0, 3.0};
+  double H[4] = {1, 1, 1, 1};
+  gaits::opt::hessian_columns<8>(Linear{}, z, mu, 0, 2, H, 2);
+  for (double h : H) DOUBLES_EQUAL(0.0, h, 0.0);
+}
+
+// Every block of the gait NLPs with a nonlinear part, at a perturbed initial point with random
+// multipliers: the tape's columns against central differences of the AD gradient (their error is
+// ≈ 1e-10 relative: kHessianStep 1e-5). Small grids (DS 2 / SS 2 intervals) contain every block kind.
+template <CassieModelKind kKind>
+void check_every_block() {
+  // Host-only code: building the NLP and the forward-mode reference allocate (Eigen's AutoDiff atan2
+  // returns a dynamic-size derivative vector).
+  const test_support::ScopedAllowEigenHeap allow_heap;
+  gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kKind);
+  st.ds_intervals = 2;
+  st.ss_intervals = 2;
+  gaits::opt::GaitProblem<kKind> problem(st);
+  const gaits::opt::BlockNlp& nlp = problem.nlp();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> x = nlp.x0;
+  for (double& xi : x) xi += 0.02 * u(rng);
+  int checked = 0;
+  for (const std::unique_ptr<Block>& b : nlp.blocks) {
+    const int nl = b->n_nonlinear;
+    if (nl == 0) continue;
+    const int n = static_cast<int>(b->vars.size()), m = static_cast<int>(b->rows.size());
+    std::vector<double> z(n), mu(m), H_tape(static_cast<size_t>(n * nl)), H_fd(static_cast<size_t>(n * nl));
+    for (int i = 0; i < n; ++i) z[i] = x[b->vars[i]];
+    for (double& mi : mu) mi = 10.0 * u(rng);
+    b->hessian_columns(z.data(), mu.data(), H_tape.data());
+    b->Block::hessian_columns(z.data(), mu.data(), H_fd.data());
+    const double scale = std::max(1.0, max_abs(H_fd));
+    for (size_t e = 0; e < H_fd.size(); ++e) {
+      if (std::fabs(H_tape[e] - H_fd[e]) > 1e-6 * scale) {
+        FAIL_TEST(("block rows " + nlp.row_label[b->rows[0]] + ": tape " + std::to_string(H_tape[e]) + " vs differences " +
+                   std::to_string(H_fd[e]))
+                      .c_str());
+      }
+    }
+    ++checked;
+  }
+  CHECK(checked > 20);
+}
+
+TEST(HessianTape, EqualsFiniteDifferencesOnEverySimpleModelBlock) { check_every_block<CassieModelKind::kSimple>(); }
+
+TEST(HessianTape, EqualsFiniteDifferencesOnEveryFullModelBlock) { check_every_block<CassieModelKind::kFull>(); }

@@ -1,5 +1,6 @@
 // gait-bench: the paper's Table 1, side by side. Solves the stepping-in-place gait of the simple
-// and the full model from a cold start (the standing guess), then the full model seeded by the
+// model (L-BFGS, then the exact Hessian) and the full model from a cold start (the standing
+// guess), then the full model seeded by the
 // simple solution (the seeding is counted in its time), and prints iterations, seconds inside
 // IPOPT, seconds in our function evaluations and the total wall time next to FROST's figures
 // (i7-6820HQ). One process, one thread: the figures are single-core.
@@ -52,10 +53,18 @@ int main(int argc, char** argv) {
   const GaitSettings full_settings = default_gait_settings(CassieModelKind::kFull);
   // CPU seconds of this process next to the wall times: on a shared machine wall time includes
   // waiting for the core, CPU time does not.
-  double cpu_s[3];
+  double cpu_s[4];
   std::clock_t c0 = std::clock();
   const GaitSolution simple = solve_gait(CassieModelKind::kSimple, simple_settings, options);
   cpu_s[0] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  // The simple model with the exact Hessian (the tape, gaits/optimizer/hessian_tape.hpp) as well:
+  // it converges there in a fraction of L-BFGS's iterations. Not for the full model, where IPOPT's
+  // factorisations of the denser KKT system made it slower (docs/gaits.md, Table 1).
+  SolverOptions exact = options;
+  exact.exact_hessian = true;
+  c0 = std::clock();
+  const GaitSolution simple_exact = solve_gait(CassieModelKind::kSimple, simple_settings, exact);
+  cpu_s[3] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   c0 = std::clock();
   const GaitSolution full = solve_gait(CassieModelKind::kFull, full_settings, options);
   cpu_s[1] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -67,11 +76,12 @@ int main(int argc, char** argv) {
 
   std::string report;
   report += "# make bench-gaits: Table 1 of the paper (FROST + IPOPT/ma57, i7-6820HQ) next to this optimizer\n";
-  report += "# (IPOPT/MUMPS, " + std::string(options.exact_hessian ? "exact" : "L-BFGS") +
-            " Hessian, one core of this machine). Seconds are wall time; 'eval' is inside our functions.\n";
+  report += "# (IPOPT/MUMPS, L-BFGS Hessian unless the row says exact, one core of this machine). Seconds are\n"
+            "# wall time; 'eval' is inside our functions.\n";
   report += "#                        --------- paper ---------- | ----------- ours ----------- | speed-up\n";
   report += "# model                  iter   IPOPT    eval   total |  iter   IPOPT    eval   total |\n";
   report += row("simple (cold)", kPaper[0], simple, simple.total_seconds, simple.iterations) + "\n";
+  report += row("simple (cold, exact)", kPaper[0], simple_exact, simple_exact.total_seconds, simple_exact.iterations) + "\n";
   report += row("full (cold)", kPaper[1], full, full.total_seconds, full.iterations) + "\n";
   GaitSolution both = seeded;
   both.ipopt_seconds += seed.ipopt_seconds;
@@ -79,8 +89,9 @@ int main(int argc, char** argv) {
   report += row("full (seeded by simple)", kPaper[1], both, seed.total_seconds + seeded.total_seconds,
                 seed.iterations + seeded.iterations) + "\n";
   char cpu[200];
-  std::snprintf(cpu, sizeof cpu, "# CPU seconds of this process: simple %.2f, full %.2f, full seeded (incl. simple) %.2f\n",
-                cpu_s[0], cpu_s[1], cpu_s[2]);
+  std::snprintf(cpu, sizeof cpu,
+                "# CPU seconds of this process: simple %.2f, simple exact %.2f, full %.2f, full seeded (incl. simple) %.2f\n",
+                cpu_s[0], cpu_s[3], cpu_s[1], cpu_s[2]);
   report += cpu;
   report += "# goals (issue 6): simple <= 1 s, full <= 10 s total\n";
   std::fputs(report.c_str(), stdout);
@@ -91,6 +102,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;
   }
-  // Exit status: the two cold solves (what Table 1 compares); the seeded run is information.
-  return simple.optimal && full.optimal ? 0 : 1;
+  // Exit status: the cold solves (what Table 1 compares); the seeded run is information.
+  return simple.optimal && simple_exact.optimal && full.optimal ? 0 : 1;
 }

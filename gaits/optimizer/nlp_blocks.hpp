@@ -27,7 +27,7 @@
 // (Block::hessian_columns); AD blocks compute the same columns exactly and far cheaper by
 // reverse-over-forward AD on a tape (gaits/optimizer/hessian_tape.hpp): K = kHessianDirections
 // columns per recording of the functor, against 2 · ⌈N / 24⌉ forward passes per column. The
-// symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_nlp_blocks.cpp
+// symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_hessian_tape.cpp
 // checks the tape against the differences on every block of both models' NLPs.
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

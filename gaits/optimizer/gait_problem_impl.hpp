@@ -1,0 +1,497 @@
+#pragma once
+// The GaitProblem template's definitions (host-only), included by gait_problem_full.cpp and
+// gait_problem_simple.cpp, which instantiate one model each: two translation units that compile in
+// parallel (both models' AD blocks, with their Hessian tapes, in one file were the longest compile
+// of `make test`: its sanitized object finished 2 min 20 s after every other).
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+#include "gaits/optimizer/gait_functors.hpp"
+#include "gaits/optimizer/gait_problem.hpp"
+
+namespace gaits::opt {
+
+namespace {  // internal to each instantiating file
+constexpr double kInf = 2e19;  // IPOPT's default "infinity" threshold is 1e19
+
+// Typical magnitudes (the inverse is IPOPT's user scaling, nlp_blocks.hpp): node accelerations
+// ~10 m/s² or rad/s², motor torques ~50 N·m, contact and loop forces ~100 N (a third of the weight),
+// impact impulses ~10 N·s; residuals of the equations of motion ~100 N, of ḧ = 0 ~10 m/s², of the
+// impact ~10 N·s (the output rows are in metres or radians already).
+constexpr double kAccelerationScale = 10.0;
+constexpr double kTorqueScale = 50.0;
+constexpr double kForceScale = 100.0;
+constexpr double kImpulseScale = 10.0;
+constexpr int kStanceToeMotor = 4;  // left toe (motor order: hip roll, hip yaw, hip pitch, knee, toe)
+
+template <class F>
+std::unique_ptr<Block> ad(F f, std::vector<int> vars, std::vector<int> rows, int nonlinear) {
+  return std::make_unique<AdBlock<F>>(std::move(f), std::move(vars), std::move(rows), nonlinear);
+}
+std::vector<int> range(int first, int n) {
+  std::vector<int> r(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) r[static_cast<size_t>(i)] = first + i;
+  return r;
+}
+std::vector<int> cat(std::initializer_list<std::vector<int>> parts) {
+  std::vector<int> out;
+  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+// Per-leg joint of the model (model's own index) → the parameter table's sim-model body.
+template <CassieModelKind kKind>
+cassie::LegBody table_body(int j) {
+  if constexpr (kKind == CassieModelKind::kFull) {
+    return cassie::kJointBody[j];
+  } else {
+    return cassie::kJointBody[cassie::kSimpleToFull[j]];
+  }
+}
+template <CassieModelKind kKind>
+cassie::LegJoint full_joint(int j) {
+  if constexpr (kKind == CassieModelKind::kFull) {
+    return static_cast<cassie::LegJoint>(j);
+  } else {
+    return cassie::kSimpleToFull[j];
+  }
+}
+}  // namespace
+
+template <CassieModelKind kKind>
+GaitProblem<kKind>::GaitProblem(const GaitSettings& settings) : settings_(settings) {
+  build();
+}
+
+template <CassieModelKind kKind>
+void GaitProblem<kKind>::standing_guess(std::vector<double>& xs) const {
+  xs.assign(kNv, 0.0);
+  for (int s = 0; s < 2; ++s) {
+    for (int j = 0; j < GM::kJointsPerLeg; ++j) {
+      xs[static_cast<size_t>(GM::leg_index(s, j))] =
+          cassie::initial_leg_angle(static_cast<cassie::LegSide>(s), full_joint<kKind>(j));
+    }
+  }
+  Eigen::Matrix<double, GM::kNq, 1> q;
+  nlp_to_model<double, GM::kNq, kNv>(xs.data(), nullptr, nullptr, q, nullptr, nullptr);
+  dynamics::TreeKinematics<double, GM::kBodies> kin;
+  dynamics::compute_poses(gm_.model, q, kin);
+  const Eigen::Vector3d p = dynamics::point_position_W(kin, GM::foot_body(0), gm_.geometry.sole_mid_foot_m[0]);
+  xs[2] = -p(2);
+}
+
+// Minimum-norm static (u, λ) at pose x for domain kDomain: B u + J_vᵀ λ = G(q) (initial guess).
+template <CassieModelKind kKind, CassieDomain kDomain>
+void static_guess(const GaitModel<kKind>& gm, const std::vector<double>& x, double* u, double* lambda) {
+  using GM = GaitModel<kKind>;
+  constexpr int nv = GM::kNv, nq = GM::kNq, nc = dynamics::cassie_domain_rows(kDomain), nm = 10;
+  Eigen::Matrix<double, nq, 1> q;
+  nlp_to_model<double, nq, nv>(x.data(), nullptr, nullptr, q, nullptr, nullptr);
+  const Eigen::Matrix<double, nv, 1> zero = Eigen::Matrix<double, nv, 1>::Zero();
+  dynamics::TreeKinematics<double, GM::kBodies> kin;
+  dynamics::compute_kinematics(gm.model, q, zero, kin);
+  dynamics::RneaWorkspace<double, GM::kBodies> ws;
+  Eigen::Matrix<double, nv, 1> g;
+  dynamics::inverse_dynamics(gm.model, kin, zero, g, ws);
+  g -= dynamics::cassie_spring_forces<double, kKind>(gm.springs, q, zero);
+  dynamics::HolonomicConstraints<double, nc, nv> hc;
+  dynamics::cassie_domain_constraints<double, kKind, kDomain>(gm.model, gm.geometry, q, kin, hc);
+  Eigen::Matrix<double, nv, nm + nc> A;
+  A.template leftCols<nm>() = dynamics::cassie_actuation_matrix<kKind>();
+  A.template rightCols<nc>() = hc.J.transpose();
+  // Torques weighted 1, forces weighted 1e-2 (forces are ~100× larger for the same "effort").
+  Eigen::Matrix<double, nm + nc, 1> w = Eigen::Matrix<double, nm + nc, 1>::Ones();
+  w.template tail<nc>().setConstant(1e2);
+  const Eigen::Matrix<double, nv, nv> AWAt = A * w.asDiagonal() * A.transpose() +
+                                             1e-9 * Eigen::Matrix<double, nv, nv>::Identity();
+  const Eigen::Matrix<double, nv, 1> y = AWAt.ldlt().solve(g);
+  const Eigen::Matrix<double, nm + nc, 1> sol = w.asDiagonal() * (A.transpose() * y);
+  for (int i = 0; i < nm; ++i) u[i] = sol(i);
+  for (int i = 0; i < nc; ++i) lambda[i] = sol(nm + i);
+}
+
+template <CassieModelKind kKind>
+void GaitProblem<kKind>::build() {
+  const GaitSettings& st = settings_;
+  BlockNlp& n = nlp_;
+  constexpr int nv = kNv;
+  constexpr int nc_ds = dynamics::cassie_domain_rows(CassieDomain::kDoubleSupport);
+  constexpr int nc_ss = dynamics::cassie_domain_rows(CassieDomain::kSingleSupportLeft);
+  constexpr int nm = dynamics::kCassieNumMotors;
+  std::vector<double> x_stand;
+  standing_guess(x_stand);
+  const double weight_N = cassie::kTotalMass_kg * cassie::kGravity_m_s2;
+
+  // Joint position, velocity and torque bounds from the parameter table.
+  std::vector<double> x_lo(nv), x_hi(nv), xd_max(nv);
+  x_lo[0] = x_lo[1] = -0.5;
+  x_hi[0] = x_hi[1] = 0.5;
+  x_lo[2] = st.pelvis_z_lo_m;
+  x_hi[2] = st.pelvis_z_hi_m;
+  x_lo[3] = -st.roll_max_rad;
+  x_hi[3] = st.roll_max_rad;
+  x_lo[4] = st.pitch_lo_rad;
+  x_hi[4] = st.pitch_hi_rad;
+  x_lo[5] = -st.yaw_max_rad;
+  x_hi[5] = st.yaw_max_rad;
+  for (int i = 0; i < 3; ++i) xd_max[i] = st.max_base_speed_mps;
+  for (int i = 3; i < 6; ++i) xd_max[i] = st.max_base_rate_radps;
+  for (int s = 0; s < 2; ++s) {
+    const cassie::LegTable table = cassie::leg_table(static_cast<cassie::LegSide>(s));
+    for (int j = 0; j < GM::kJointsPerLeg; ++j) {
+      const int i = GM::leg_index(s, j);
+      const cassie::BodyParams& b = table.body[table_body<kKind>(j)];
+      x_lo[i] = b.limited ? b.range_lo_rad : -0.3;  // heel spring: unlimited in the table
+      x_hi[i] = b.limited ? b.range_hi_rad : 0.3;
+      xd_max[i] = st.max_passive_rate_radps;
+      for (const cassie::ActuatorParams& act : cassie::kLegActuators) {
+        if (act.joint == full_joint<kKind>(j)) xd_max[i] = cassie::joint_speed_zero_torque_rad_s(act);
+      }
+      if (full_joint<kKind>(j) == cassie::kHipYaw) {
+        x_lo[i] = -st.hip_yaw_max_rad;
+        x_hi[i] = st.hip_yaw_max_rad;
+      }
+    }
+  }
+  std::vector<double> u_max(nm);
+  for (int m = 0; m < nm; ++m) u_max[m] = cassie::joint_torque_limit_Nm(cassie::kLegActuators[m % 5]);
+
+  auto add_node = [&](int nc) {
+    NodeVars v;
+    v.x = n.add_vars(nv, 0, 0, 0);
+    v.xd = n.add_vars(nv, 0, 0, 0);
+    v.xdd = n.add_vars(nv, -st.max_acceleration, st.max_acceleration, 0.0, 1.0 / kAccelerationScale);
+    v.u = n.add_vars(nm, 0, 0, 0, 1.0 / kTorqueScale);
+    v.lambda = n.add_vars(nc, -kInf, kInf, 0.0, 1.0 / kForceScale);
+    v.num_lambda = nc;
+    for (int i = 0; i < nv; ++i) {
+      n.x_lo[v.x + i] = x_lo[i];
+      n.x_hi[v.x + i] = x_hi[i];
+      n.x0[v.x + i] = x_stand[i];
+      n.x_lo[v.xd + i] = -xd_max[i];
+      n.x_hi[v.xd + i] = xd_max[i];
+    }
+    for (int i = 0; i < 3; ++i) n.objective_weight[v.xd + i] = 2.0;
+    for (int m = 0; m < nm; ++m) {
+      n.x_lo[v.u + m] = -u_max[m];
+      n.x_hi[v.u + m] = u_max[m];
+      n.objective_weight[v.u + m] = 2.0 * st.torque_weight;
+    }
+    return v;
+  };
+  ds_nodes.clear();
+  ss_nodes.clear();
+  for (int k = 0; k <= st.ds_intervals; ++k) {
+    NodeVars v = add_node(nc_ds);
+    n.x_lo[v.lambda + 2] = n.x_lo[v.lambda + 7] = 0.0;
+    n.x0[v.lambda + 2] = n.x0[v.lambda + 7] = 0.5 * weight_N;
+    ds_nodes.push_back(v);
+  }
+  for (int k = 0; k <= st.ss_intervals; ++k) {
+    NodeVars v = add_node(nc_ss);
+    n.x_lo[v.lambda + 2] = 0.0;
+    // Stance (left) toe unpowered in SS (gait-design-facts: seed authors' bound): the flat foot
+    // takes the ankle moment, and 9 motors for 9 outputs make the output controller square.
+    n.x_lo[v.u + kStanceToeMotor] = n.x_hi[v.u + kStanceToeMotor] = 0.0;
+    n.x0[v.lambda + 2] = weight_N;
+    if (st.swing_spring_max_accel_radps2 > 0.0) {
+      for (int j = 0; j < GM::kJointsPerLeg; ++j) {
+        const int joint = full_joint<kKind>(j);
+        if (joint != cassie::kShin && joint != cassie::kHeelSpring) continue;
+        const int i = GM::leg_index(1, j);
+        n.x_lo[v.xdd + i] = -st.swing_spring_max_accel_radps2;
+        n.x_hi[v.xdd + i] = st.swing_spring_max_accel_radps2;
+      }
+    }
+    ss_nodes.push_back(v);
+  }
+  for (const NodeVars& v : ds_nodes) {
+    static_guess<kKind, CassieDomain::kDoubleSupport>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
+                                                      &n.x0[static_cast<size_t>(v.lambda)]);
+  }
+  for (const NodeVars& v : ss_nodes) {
+    static_guess<kKind, CassieDomain::kSingleSupportLeft>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
+                                                          &n.x0[static_cast<size_t>(v.lambda)]);
+  }
+  n.x_lo[ds_nodes[0].x + 0] = n.x_hi[ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
+  n.x_lo[ds_nodes.back().lambda + 7] = n.x_hi[ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0
+  n.x0[ds_nodes.back().lambda + 7] = 0.0;
+  n.x0[ds_nodes.back().lambda + 2] = weight_N;
+
+  alpha_ds = n.add_vars(kDsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
+  alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
+  t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s, 0.5 * (st.ds_duration_lo_s + st.ds_duration_hi_s));
+  t_ss = n.add_vars(1, st.ss_duration_s, st.ss_duration_s, st.ss_duration_s);
+  impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0, 1.0 / kImpulseScale);
+  n.x_lo[impulse + 2] = n.x_lo[impulse + 7] = 0.0;
+
+  // Constant Bézier guesses: the outputs at the standing pose.
+  {
+    std::vector<double> zero(nv, 0.0);
+    double y[kSsOutputs], yd[kSsOutputs], ydd[kSsOutputs];
+    gait_outputs<double, kKind, false>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
+    for (int o = 0; o < kDsOutputs; ++o)
+      for (int c = 0; c < kBezierCoefficients; ++c) n.x0[alpha_ds + o * kBezierCoefficients + c] = y[o];
+    gait_outputs<double, kKind, true>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
+    for (int o = 0; o < kSsOutputs; ++o)
+      for (int c = 0; c < kBezierCoefficients; ++c) n.x0[alpha_ss + o * kBezierCoefficients + c] = y[o];
+  }
+
+  // −B u rows of the equations of motion.
+  auto actuation = [&](const NodeVars& v, int dyn_row) {
+    std::vector<double> a(static_cast<size_t>(nv * nm), 0.0);
+    for (int m = 0; m < nm; ++m) a[static_cast<size_t>(dynamics::cassie_motor_v_index<kKind>(m) * nm + m)] = -1.0;
+    n.add_block(std::make_unique<LinearBlock>(range(v.u, nm), range(dyn_row, nv), std::move(a)));
+  };
+  // Friction pyramid, ZMP and torsion rows of one stance foot (λ rows f..f+4), all ≤ 0.
+  const double half_sole = half_sole_length_m();
+  auto friction = [&](const NodeVars& v, int foot_row, double mu, const std::string& where) {
+    const int r = n.add_rows(8, -kInf, 0.0, "friction " + where, 1.0 / kForceScale);
+    // columns: fx fy fz Mpitch Myaw
+    std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
+                             0, 0, -half_sole, 1, 0,  0, 0, -half_sole, -1, 0,
+                             0, 0, -st.torsion_arm_m, 0, 1,  0, 0, -st.torsion_arm_m, 0, -1};
+    n.add_block(std::make_unique<LinearBlock>(range(v.lambda + foot_row, 5), range(r, 8), std::move(a)));
+  };
+  auto outputs_alpha = [&](int row, int n_out, int alpha, int t_var, int mode, double s) {
+    for (int o = 0; o < n_out; ++o) {
+      AlphaFunctor f{mode, s, st.kp, st.kd};
+      n.add_block(ad(f, cat({{t_var}, range(alpha + o * kBezierCoefficients, kBezierCoefficients)}), {row + o}, 1));
+    }
+  };
+  auto collocation = [&](const NodeVars& a, const NodeVars& b, int t_var, int intervals, const std::string& where) {
+    const int r = n.add_rows(2 * nv, 0.0, 0.0, "collocation " + where);
+    const double inv_2n = 0.5 / intervals;
+    for (int i = 0; i < nv; ++i) {
+      n.add_block(ad(CollocationFunctor{inv_2n}, {t_var, a.x + i, b.x + i, a.xd + i, b.xd + i}, {r + i}, 1));
+      n.add_block(ad(CollocationFunctor{inv_2n}, {t_var, a.xd + i, b.xd + i, a.xdd + i, b.xdd + i}, {r + nv + i}, 1));
+    }
+  };
+
+  // The output tube at a node after the first (GaitSettings::output_tube): |y|, |ẏ| bounded.
+  auto output_tube = [&](const NodeVars& v, auto functor, int n_out, int alpha, int t_var, double s,
+                         const std::string& where) {
+    if (!(st.output_tube > 0.0)) return;
+    const int r = n.add_rows(2 * n_out, -st.output_tube, st.output_tube, where);
+    for (int o = 0; o < n_out; ++o) {
+      n.g_lo[r + n_out + o] = -st.output_rate_tube;
+      n.g_hi[r + n_out + o] = st.output_rate_tube;
+    }
+    n.add_block(ad(functor, cat({range(v.x, nv), range(v.xd, nv)}), range(r, 2 * n_out), 2 * nv));
+    outputs_alpha(r, n_out, alpha, t_var, 1, s);
+    outputs_alpha(r + n_out, n_out, alpha, t_var, 2, s);
+  };
+
+  // Double support.
+  for (int k = 0; k <= st.ds_intervals; ++k) {
+    const NodeVars& v = ds_nodes[k];
+    const double s = static_cast<double>(k) / st.ds_intervals;
+    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0, "ds dynamics k" + std::to_string(k), 1.0 / kForceScale);
+    for (int c = 0; c < nc_ds; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
+    n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
+                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ds)}),
+                   range(dyn, nv + nc_ds), 2 * nv));
+    actuation(v, dyn);
+    const int out = n.add_rows(kDsOutputs, 0.0, 0.0, "ds outputs k" + std::to_string(k));
+    n.add_block(ad(OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd},
+                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kDsOutputs), 2 * nv));
+    outputs_alpha(out, kDsOutputs, alpha_ds, t_ds, 0, s);
+    friction(v, 0, st.friction_mu, "ds k" + std::to_string(k) + " left");
+    friction(v, 5, st.lift_friction_mu, "ds k" + std::to_string(k) + " right");
+    n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
+    if (k == 0) {
+      const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
+      n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
+      n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
+      n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
+                     range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
+      const int ys = n.add_rows(2 * kDsOutputs, 0.0, 0.0, "ds y0");
+      n.add_block(ad(OutputStartFunctor<kKind, false>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
+                     range(ys, 2 * kDsOutputs), 2 * nv));
+      outputs_alpha(ys, kDsOutputs, alpha_ds, t_ds, 1, 0.0);
+      outputs_alpha(ys + kDsOutputs, kDsOutputs, alpha_ds, t_ds, 2, 0.0);
+    }
+    if (k > 0) {
+      collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals, "ds k" + std::to_string(k));
+      output_tube(v, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, alpha_ds, t_ds, s, "ds tube k" + std::to_string(k));
+    }
+  }
+  // Lift: identity map, DS end = SS start.
+  for (int part = 0; part < 2; ++part) {
+    const int r = n.add_rows(nv, 0.0, 0.0, "lift");
+    std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
+    for (int i = 0; i < nv; ++i) {
+      a[static_cast<size_t>(i * 2 * nv + i)] = -1.0;
+      a[static_cast<size_t>(i * 2 * nv + nv + i)] = 1.0;
+    }
+    const int from = part == 0 ? ds_nodes.back().x : ds_nodes.back().xd;
+    const int to = part == 0 ? ss_nodes.front().x : ss_nodes.front().xd;
+    n.add_block(std::make_unique<LinearBlock>(cat({range(from, nv), range(to, nv)}), range(r, nv), std::move(a)));
+  }
+  // Single support (left stance).
+  for (int k = 0; k <= st.ss_intervals; ++k) {
+    const NodeVars& v = ss_nodes[k];
+    const double s = static_cast<double>(k) / st.ss_intervals;
+    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0, "ss dynamics k" + std::to_string(k), 1.0 / kForceScale);
+    for (int c = 0; c < nc_ss; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
+    n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
+                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ss)}),
+                   range(dyn, nv + nc_ss), 2 * nv));
+    actuation(v, dyn);
+    const int out = n.add_rows(kSsOutputs, 0.0, 0.0, "ss outputs k" + std::to_string(k));
+    n.add_block(ad(OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd},
+                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
+    outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
+    friction(v, 0, st.friction_mu, "ss k" + std::to_string(k) + " left");
+    const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
+    n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
+    n.g_hi[sw + 1] = st.swing_yaw_max_rad;
+    n.g_lo[sw + 2] = -std::sin(st.swing_pitch_max_rad);
+    n.g_hi[sw + 2] = std::sin(st.swing_pitch_max_rad);
+    const int N = st.ss_intervals;
+    if (2 * k == N) n.g_lo[sw] = st.min_clearance_mid_m;
+    // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
+    // not a node, and an exact test would silently drop the bound; found by gait-check).
+    if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
+    n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
+    if (k == 0) {
+      const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0, "ss y0");
+      n.add_block(ad(OutputStartFunctor<kKind, true>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
+                     range(ys, 2 * kSsOutputs), 2 * nv));
+      outputs_alpha(ys, kSsOutputs, alpha_ss, t_ss, 1, 0.0);
+      outputs_alpha(ys + kSsOutputs, kSsOutputs, alpha_ss, t_ss, 2, 0.0);
+    }
+    if (k > 0) {
+      collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals, "ss k" + std::to_string(k));
+      output_tube(v, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, alpha_ss, t_ss, s, "ss tube k" + std::to_string(k));
+    }
+  }
+  // Impact and relabelling back to the first DS node.
+  {
+    const NodeVars& e = ss_nodes.back();
+    const NodeVars& b = ds_nodes.front();
+    const int r = n.add_rows(nv, 0.0, 0.0, "impact", 1.0 / kImpulseScale);
+    n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
+                   cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(impulse, nc_ds)}), range(r, nv), nv));
+    // x_ds0 = P x_ss_end, except base x: x_ds0 = x_ss_end − v_x (T_ds + T_ss), so the pelvis
+    // advances v_x (T_ds + T_ss) per step (the gauge x_ds0 = 0 stays); v_x = 0 steps in place.
+    // Lateral: P negates y, so the average lateral velocity over two (mirrored) steps is zero.
+    const Relabel<kKind> P;
+    const int rr = n.add_rows(nv, 0.0, 0.0, "relabel");
+    std::vector<double> a(static_cast<size_t>(nv * (2 * nv + 2)), 0.0);
+    const int cols = 2 * nv + 2;
+    for (int i = 0; i < nv; ++i) {
+      a[static_cast<size_t>(i * cols + i)] = 1.0;
+      a[static_cast<size_t>(i * cols + nv + P.source[i])] = -P.sign[i];
+    }
+    a[static_cast<size_t>(2 * nv)] = st.vx_mps;
+    a[static_cast<size_t>(2 * nv + 1)] = st.vx_mps;
+    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {t_ds, t_ss}}), range(rr, nv),
+                                              std::move(a)));
+  }
+  n.finalize();
+}
+
+template <CassieModelKind kKind>
+void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out) const {
+  constexpr int nv = kNv;
+  out.model = kKind == CassieModelKind::kFull ? "full" : "simple";
+  out.settings = settings_;
+  out.vx_mps = settings_.vx_mps;
+  out.vy_mps = 0.0;
+  out.nv = nv;
+  out.ds_nodes = static_cast<int>(ds_nodes.size());
+  out.ss_nodes = static_cast<int>(ss_nodes.size());
+  out.ds_duration_s = z[static_cast<size_t>(t_ds)];
+  out.ss_duration_s = z[static_cast<size_t>(t_ss)];
+  out.alpha_ds.assign(z.begin() + alpha_ds, z.begin() + alpha_ds + kDsOutputs * kBezierCoefficients);
+  out.alpha_ss.assign(z.begin() + alpha_ss, z.begin() + alpha_ss + kSsOutputs * kBezierCoefficients);
+  out.impact_impulse.assign(z.begin() + impulse, z.begin() + impulse + 12);
+  out.x.clear();
+  out.xd.clear();
+  out.u.clear();
+  out.grf.clear();
+  out.com.clear();
+  out.springs.clear();
+  out.z = z;
+  auto node = [&](const NodeVars& v, bool ds) {
+    for (int i = 0; i < nv; ++i) out.x.push_back(z[static_cast<size_t>(v.x + i)]);
+    for (int i = 0; i < nv; ++i) out.xd.push_back(z[static_cast<size_t>(v.xd + i)]);
+    for (int m = 0; m < 10; ++m) out.u.push_back(z[static_cast<size_t>(v.u + m)]);
+    for (int i = 0; i < 3; ++i) out.grf.push_back(z[static_cast<size_t>(v.lambda + i)]);
+    for (int i = 0; i < 3; ++i) out.grf.push_back(ds ? z[static_cast<size_t>(v.lambda + 5 + i)] : 0.0);
+    Eigen::Matrix<double, GM::kNq, 1> q;
+    nlp_to_model<double, GM::kNq, nv>(&z[static_cast<size_t>(v.x)], nullptr, nullptr, q, nullptr, nullptr);
+    dynamics::TreeKinematics<double, GM::kBodies> kin;
+    dynamics::compute_poses(gm_.model, q, kin);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    double m = 0;
+    for (int b = 0; b < gm_.model.num_bodies; ++b) {
+      const auto& in = gm_.model.bodies[static_cast<size_t>(b)].inertia;
+      c += in.mass_kg * kin.p_WB[static_cast<size_t>(b)] + kin.R_WB[static_cast<size_t>(b)] * in.h;
+      m += in.mass_kg;
+    }
+    c /= m;
+    for (int i = 0; i < 3; ++i) out.com.push_back(c(i));
+    for (int s = 0; s < 2; ++s) {
+      if constexpr (kKind == CassieModelKind::kFull) {
+        out.springs.push_back(z[static_cast<size_t>(v.x + GM::leg_index(s, cassie::kShin))]);
+        out.springs.push_back(z[static_cast<size_t>(v.x + GM::leg_index(s, cassie::kHeelSpring))]);
+      } else {
+        out.springs.push_back(0.0);
+        out.springs.push_back(0.0);
+      }
+    }
+  };
+  for (const NodeVars& v : ds_nodes) node(v, true);
+  for (const NodeVars& v : ss_nodes) node(v, false);
+}
+
+// Same model and size: the solution's NLP vector as is. A simple-model solution seeding the full
+// model: both NLPs lay out their variables in the same order (per node x, ẋ, ẍ, u, λ; then α_ds,
+// α_ss, T_ds, T_ss, impulse) and their domains have the same constraint rows, so everything maps one
+// to one except the coordinates, where the simple model's joints go to their full-model joints
+// (cassie::kSimpleToFull) and the springs (shin, heel) start undeflected. The loop multipliers mean
+// different rods (Γ_s vs Γ_f) but have the same size and sign.
+template <CassieModelKind kKind>
+void GaitProblem<kKind>::warm_start(const GaitSolution& s) {
+  if (s.z.size() == nlp_.x0.size() && s.nv == kNv) {
+    nlp_.x0 = s.z;
+    return;
+  }
+  if constexpr (kKind == CassieModelKind::kFull) {
+    constexpr int nvs = CassieModelTraits<CassieModelKind::kSimple>::kNv;
+    constexpr int js = CassieModelTraits<CassieModelKind::kSimple>::kJointsPerLeg;
+    if (s.model != "simple" || s.nv != nvs || s.ds_nodes != static_cast<int>(ds_nodes.size()) ||
+        s.ss_nodes != static_cast<int>(ss_nodes.size())) {
+      return;
+    }
+    size_t src = 0;
+    auto node = [&](const NodeVars& v) {
+      for (int layer = 0; layer < 3; ++layer) {
+        const int dst = v.x + layer * kNv;
+        for (int i = 0; i < kNv; ++i) nlp_.x0[static_cast<size_t>(dst + i)] = 0.0;
+        for (int i = 0; i < 6; ++i) nlp_.x0[static_cast<size_t>(dst + i)] = s.z[src + static_cast<size_t>(i)];
+        for (int side = 0; side < 2; ++side) {
+          for (int j = 0; j < js; ++j) {
+            nlp_.x0[static_cast<size_t>(dst + GM::leg_index(side, cassie::kSimpleToFull[j]))] =
+                s.z[src + static_cast<size_t>(6 + side * js + j)];
+          }
+        }
+        src += nvs;
+      }
+      for (int i = 0; i < dynamics::kCassieNumMotors + v.num_lambda; ++i) {
+        nlp_.x0[static_cast<size_t>(v.u + i)] = s.z[src++];
+      }
+    };
+    for (const NodeVars& v : ds_nodes) node(v);
+    for (const NodeVars& v : ss_nodes) node(v);
+    for (size_t i = static_cast<size_t>(alpha_ds); i < nlp_.x0.size(); ++i) nlp_.x0[i] = s.z[src++];
+  }
+}
+
+
+}  // namespace gaits::opt

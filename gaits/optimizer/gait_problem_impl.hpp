@@ -285,22 +285,48 @@ void GaitProblem<kKind>::build() {
     outputs_alpha(r + n_out, n_out, alpha, t_var, 2, s);
   };
 
+  // The rows every node has in either domain, in this order: the equations of motion with the
+  // domain's holonomic constraints (C1; −B u linear), the closed-loop output dynamics
+  // ÿ = −K_p y − K_d ẏ against the Bézier outputs (C2) and the stance (left) foot's friction (C3).
+  auto node_rows = [&](const NodeVars& v, auto dynamics, auto output_dynamics, int nc, int n_out, int alpha,
+                       int t_var, double s, const std::string& dom, const std::string& k_label) {
+    const int dyn = n.add_rows(nv + nc, 0.0, 0.0, dom + " dynamics " + k_label, 1.0 / kForceScale);
+    for (int c = 0; c < nc; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
+    n.add_block(ad(dynamics, cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc)}),
+                   range(dyn, nv + nc), 2 * nv));
+    actuation(v, dyn);
+    const int out = n.add_rows(n_out, 0.0, 0.0, dom + " outputs " + k_label);
+    n.add_block(ad(output_dynamics, cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}),
+                   range(out, n_out), 2 * nv));
+    outputs_alpha(out, n_out, alpha, t_var, 0, s);
+    friction(v, 0, st.friction_mu, dom + " " + k_label + " left");
+  };
+  // What ties a node to the domain's start or to the node before it: at k = 0, y = ẏ = 0 exactly
+  // (the HZD condition where the domain begins); after it, collocation from node k − 1 and the
+  // output tube.
+  auto node_links = [&](const std::vector<NodeVars>& nodes, int k, int intervals, auto output_start, int n_out,
+                        int alpha, int t_var, const std::string& dom, const std::string& k_label) {
+    const NodeVars& v = nodes[static_cast<size_t>(k)];
+    if (k == 0) {
+      const int ys = n.add_rows(2 * n_out, 0.0, 0.0, dom + " y0");
+      n.add_block(ad(output_start, cat({range(v.x, nv), range(v.xd, nv)}), range(ys, 2 * n_out), 2 * nv));
+      outputs_alpha(ys, n_out, alpha, t_var, 1, 0.0);
+      outputs_alpha(ys + n_out, n_out, alpha, t_var, 2, 0.0);
+      return;
+    }
+    collocation(nodes[static_cast<size_t>(k - 1)], v, t_var, intervals, dom + " " + k_label);
+    output_tube(v, output_start, n_out, alpha, t_var, static_cast<double>(k) / intervals, dom + " tube " + k_label);
+  };
+
   // Double support.
   for (int k = 0; k <= st.ds_intervals; ++k) {
     const NodeVars& v = ds_nodes[k];
     const double s = static_cast<double>(k) / st.ds_intervals;
-    const int dyn = n.add_rows(nv + nc_ds, 0.0, 0.0, "ds dynamics k" + std::to_string(k), 1.0 / kForceScale);
-    for (int c = 0; c < nc_ds; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
-    n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
-                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ds)}),
-                   range(dyn, nv + nc_ds), 2 * nv));
-    actuation(v, dyn);
-    const int out = n.add_rows(kDsOutputs, 0.0, 0.0, "ds outputs k" + std::to_string(k));
-    n.add_block(ad(OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd},
-                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kDsOutputs), 2 * nv));
-    outputs_alpha(out, kDsOutputs, alpha_ds, t_ds, 0, s);
-    friction(v, 0, st.friction_mu, "ds k" + std::to_string(k) + " left");
-    friction(v, 5, st.lift_friction_mu, "ds k" + std::to_string(k) + " right");
+    const std::string k_label = "k" + std::to_string(k);
+    node_rows(v, DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
+              OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd}, nc_ds, kDsOutputs, alpha_ds, t_ds, s, "ds",
+              k_label);
+    friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
     n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
     if (k == 0) {
       const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
@@ -308,16 +334,9 @@ void GaitProblem<kKind>::build() {
       n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
       n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
                      range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
-      const int ys = n.add_rows(2 * kDsOutputs, 0.0, 0.0, "ds y0");
-      n.add_block(ad(OutputStartFunctor<kKind, false>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
-                     range(ys, 2 * kDsOutputs), 2 * nv));
-      outputs_alpha(ys, kDsOutputs, alpha_ds, t_ds, 1, 0.0);
-      outputs_alpha(ys + kDsOutputs, kDsOutputs, alpha_ds, t_ds, 2, 0.0);
     }
-    if (k > 0) {
-      collocation(ds_nodes[k - 1], v, t_ds, st.ds_intervals, "ds k" + std::to_string(k));
-      output_tube(v, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, alpha_ds, t_ds, s, "ds tube k" + std::to_string(k));
-    }
+    node_links(ds_nodes, k, st.ds_intervals, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, alpha_ds, t_ds, "ds",
+               k_label);
   }
   // Lift: identity map, DS end = SS start.
   for (int part = 0; part < 2; ++part) {
@@ -335,18 +354,11 @@ void GaitProblem<kKind>::build() {
   for (int k = 0; k <= st.ss_intervals; ++k) {
     const NodeVars& v = ss_nodes[k];
     const double s = static_cast<double>(k) / st.ss_intervals;
-    const int dyn = n.add_rows(nv + nc_ss, 0.0, 0.0, "ss dynamics k" + std::to_string(k), 1.0 / kForceScale);
-    for (int c = 0; c < nc_ss; ++c) n.row_scale[static_cast<size_t>(dyn + nv + c)] = 1.0 / kAccelerationScale;
-    n.add_block(ad(DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
-                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv), range(v.lambda, nc_ss)}),
-                   range(dyn, nv + nc_ss), 2 * nv));
-    actuation(v, dyn);
-    const int out = n.add_rows(kSsOutputs, 0.0, 0.0, "ss outputs k" + std::to_string(k));
-    n.add_block(ad(OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd},
-                   cat({range(v.x, nv), range(v.xd, nv), range(v.xdd, nv)}), range(out, kSsOutputs), 2 * nv));
-    outputs_alpha(out, kSsOutputs, alpha_ss, t_ss, 0, s);
-    friction(v, 0, st.friction_mu, "ss k" + std::to_string(k) + " left");
-    const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing k" + std::to_string(k));
+    const std::string k_label = "k" + std::to_string(k);
+    node_rows(v, DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
+              OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd}, nc_ss, kSsOutputs, alpha_ss, t_ss, s, "ss",
+              k_label);
+    const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing " + k_label);
     n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
     n.g_hi[sw + 1] = st.swing_yaw_max_rad;
     n.g_lo[sw + 2] = -std::sin(st.swing_pitch_max_rad);
@@ -357,17 +369,8 @@ void GaitProblem<kKind>::build() {
     // not a node, and an exact test would silently drop the bound; found by gait-check).
     if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
     n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
-    if (k == 0) {
-      const int ys = n.add_rows(2 * kSsOutputs, 0.0, 0.0, "ss y0");
-      n.add_block(ad(OutputStartFunctor<kKind, true>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
-                     range(ys, 2 * kSsOutputs), 2 * nv));
-      outputs_alpha(ys, kSsOutputs, alpha_ss, t_ss, 1, 0.0);
-      outputs_alpha(ys + kSsOutputs, kSsOutputs, alpha_ss, t_ss, 2, 0.0);
-    }
-    if (k > 0) {
-      collocation(ss_nodes[k - 1], v, t_ss, st.ss_intervals, "ss k" + std::to_string(k));
-      output_tube(v, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, alpha_ss, t_ss, s, "ss tube k" + std::to_string(k));
-    }
+    node_links(ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, alpha_ss, t_ss, "ss",
+               k_label);
   }
   // Impact and relabelling back to the first DS node.
   {

@@ -1,8 +1,8 @@
 // GaitProblem for the full model (the definitions: gait_problem_impl.hpp).
-// GCC 12 reports a false -Wstringop-overflow ("writing 76 bytes into a region of size 0", 76 =
-// sizeof(TapeScalar<8>)) in dynamics::achilles_row's `out.J.row(row) = …` once the tape is
-// instantiated in a file of its own: the row is in range (Eigen's bounds assertion is live), the
-// inlining differs. Host-only optimizer code, so the warning is off for this file alone.
+// GCC 12 reports a false -Wstringop-overflow ("writing N bytes into a region of size 0") in
+// dynamics::achilles_row's writes to the constraint rows when instantiated with TapeScalar in a
+// file of its own: the row is in range (Eigen's bounds assertion is live), the inlining differs.
+// Host-only optimizer code, so the warning is off for this file alone.
 #pragma GCC diagnostic ignored "-Wstringop-overflow"
 #include "gaits/optimizer/gait_problem_impl.hpp"
 

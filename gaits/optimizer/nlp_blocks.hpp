@@ -25,8 +25,9 @@
 //     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
 // whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative. That is the generic fallback
 // (Block::hessian_columns); AD blocks compute the same columns exactly and far cheaper by
-// reverse-over-forward AD on a tape (gaits/optimizer/hessian_tape.hpp): K = kHessianDirections
-// columns per recording of the functor, against 2 · ⌈N / 24⌉ forward passes per column. The
+// second-order reverse AD on a tape (gaits/optimizer/hessian_tape.hpp): one recording of the
+// functor, then K = kHessianDirections columns per pair of sweeps over the tape, against
+// 2 · ⌈N / 24⌉ forward passes per column. The
 // symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_hessian_tape.cpp
 // checks the tape against the differences on every block of both models' NLPs.
 #include <Eigen/Core>
@@ -100,12 +101,9 @@ class AdBlock final : public Block {
     }
   }
 
-  // Exact columns by reverse-over-forward AD, kHessianDirections per recording.
+  // Exact columns by second-order reverse AD: one recording, kHessianDirections per sweep pair.
   void hessian_columns(const double* z, const double* mu, double* H) const override {
-    for (int j0 = 0; j0 < n_nonlinear; j0 += kHessianDirections) {
-      const int count = std::min(kHessianDirections, n_nonlinear - j0);
-      gaits::opt::hessian_columns<kHessianDirections>(f_, z, mu, j0, count, H, n_nonlinear);
-    }
+    gaits::opt::hessian_columns<kHessianDirections>(f_, z, mu, n_nonlinear, H, n_nonlinear);
   }
 
  private:

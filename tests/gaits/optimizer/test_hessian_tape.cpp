@@ -1,4 +1,4 @@
-// The exact Hessian by reverse-over-forward AD on a tape (gaits/optimizer/hessian_tape.hpp) against
+// The exact Hessian by second-order reverse AD on a tape (gaits/optimizer/hessian_tape.hpp) against
 // two independent references: closed-form second derivatives of elementary functions, and central
 // differences of the forward-mode AD gradient (Block::hessian_columns, the generic fallback) on
 // every nonlinear block of both models' gait NLPs.
@@ -83,7 +83,8 @@ double max_abs(const std::vector<double>& v) {
 
 TEST_GROUP(HessianTape){};
 
-// All three columns at once (K = 8 ≥ 3) and one per recording (K = 1) equal the closed form.
+// All three columns in one group (K = 8 ≥ 3) and one column per group (K = 1, three pairs of
+// sweeps over the same recording) equal the closed form.
 TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
   const double points[3][3] = {{0.7, 1.3, 0.4}, {-0.5, 2.1, -0.8}, {1.9, 0.6, 1.1}};
   const double mu[3] = {1.5, -0.7, 2.3};
@@ -91,8 +92,8 @@ TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
     double H_ref[3][3];
     elementary_hessian(z, mu, H_ref);
     double H8[9], H1[9];
-    gaits::opt::hessian_columns<8>(Elementary{}, z, mu, 0, 3, H8, 3);
-    for (int j = 0; j < 3; ++j) gaits::opt::hessian_columns<1>(Elementary{}, z, mu, j, 1, H1, 3);
+    gaits::opt::hessian_columns<8>(Elementary{}, z, mu, 3, H8, 3);
+    gaits::opt::hessian_columns<1>(Elementary{}, z, mu, 3, H1, 3);
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         DOUBLES_EQUAL(H_ref[i][j], H8[i * 3 + j], 1e-12 * (1.0 + std::fabs(H_ref[i][j])));
@@ -106,7 +107,7 @@ TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
 TEST(HessianTape, ConstantAndLinearOutputsHaveZeroHessian) {
   const double z[2] = {0.3, -0.2}, mu[3] = {1.0, 2.0, 3.0};
   double H[4] = {1, 1, 1, 1};
-  gaits::opt::hessian_columns<8>(Linear{}, z, mu, 0, 2, H, 2);
+  gaits::opt::hessian_columns<8>(Linear{}, z, mu, 2, H, 2);
   for (double h : H) DOUBLES_EQUAL(0.0, h, 0.0);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Bézier polynomials of the desired outputs (paper eq. fcl: B_α(t), 6th order), firmware-grade:
-// header-only, no heap, templated on the scalar (double, or AutoDiffScalar in the optimizer).
+// header-only, no heap, templated on the scalar (double, or the optimizer's TapeScalar).
 //
 // With phase s = t / T ∈ [0, 1] and M = kDegree:
 //   B(s)   = Σ_{k=0}^{M}   α_k                     b_{k,M}(s),      b_{k,M} = C(M,k) s^k (1−s)^{M−k}

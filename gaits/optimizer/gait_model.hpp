@@ -1,7 +1,7 @@
 #pragma once
 // The robot side of the gait NLP (host-only): Cassie's full or simple model from the firmware's own
 // dynamics (algorithms/dynamics/), the NLP's coordinates, the outputs y^a of paper Sec. II-C and
-// the left/right relabelling at impact. Everything is templated on the scalar for AutoDiff.
+// the left/right relabelling at impact. Everything is templated on the scalar for automatic differentiation.
 //
 // NLP coordinates (one node): x ∈ R^nv, x = [p_WB (3); roll φ, pitch θ, yaw ψ (ZYX: R_WB =
 // Rz(ψ) Ry(θ) Rx(φ)); leg joints (model order)], and their first and second time derivatives ẋ, ẍ.

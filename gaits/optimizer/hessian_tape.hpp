@@ -1,14 +1,14 @@
 #pragma once
-// Hessian columns of a block's Lagrangian term φ(z) = μᵀ f(z) by second-order reverse-mode
-// automatic differentiation on a tape (host-only; the optimizer's exact Hessian,
-// gaits/optimizer/nlp_blocks.hpp).
+// A block's Jacobian, and the Hessian columns of its Lagrangian term φ(z) = μᵀ f(z), by
+// reverse-mode automatic differentiation on a tape (host-only; gaits/optimizer/nlp_blocks.hpp).
 //
-// Why: with an exact Hessian IPOPT solves the simple model in far fewer iterations than with
-// L-BFGS (34 against 258), but the Hessian by central differences of the forward-mode gradient
-// costs 2 · n_nonlinear gradients per block: 2.1 s per evaluation on the simple model. Reverse
-// mode gives a whole gradient for a few times the cost of f.
+// Why: a block has fewer rows than inputs (the equations of motion: n_v + n_c rows of 3 n_v + n_c
+// inputs), so reverse mode gives its Jacobian in fewer passes than forward mode; and the exact
+// Hessian (`--hessian exact`) by central differences of the gradient costs 2 · n_nonlinear
+// gradients per block, 2.1 s per evaluation on the simple model, against 73 ms here.
 //
-// How: evaluating f once with TapeScalar records every operation c = op(a, b) on the tape with its
+// Jacobian: one recording, then one reverse sweep per K output rows (value_and_jacobian).
+// Hessian: evaluating f once with TapeScalar records every operation c = op(a, b) on the tape with its
 // local first partials (∂c/∂a, ∂c/∂b) and second partials (∂²c/∂a², ∂²c/∂a∂b, ∂²c/∂b²) as
 // numbers. Then, without evaluating f again,
 //   1. one reverse sweep gives the adjoints ā = ∂φ/∂(node) (seeded ā_out = μ):
@@ -163,19 +163,61 @@ inline TapeScalar atan2(const TapeScalar& y, const TapeScalar& x) {
                             (yv * yv - xv * xv) * ir4, 2.0 * xv * yv * ir4);
 }
 
-// Columns 0 … n_columns − 1 of H = ∇²(μᵀ f)(z) for a functor F with `static constexpr int kN, kM`
-// and `template <class S> void operator()(const S* z, S* f) const`, written to H[a · ld + j] for
-// every input a (0 … kN − 1): one recording of f, then K columns per pair of sweeps.
-template <int K, class F>
-void hessian_columns(const F& f, const double* z, const double* mu, int n_columns, double* H, int ld) {
-  constexpr int kN = F::kN, kM = F::kM;
+// Records f(z) on the (cleared) tape for a functor F with `static constexpr int kN, kM` and
+// `template <class S> void operator()(const S* z, S* f) const`: the inputs are nodes 1 … kN, ft the
+// outputs.
+template <class F>
+void record_tape(const F& f, const double* z, TapeScalar* ft) {
   std::vector<TapeNode>& tape = hessian_tape();
   tape.clear();
   tape.push_back({0, 0, 0.0, 0.0, 0.0, 0.0, 0.0});  // node 0: the constant
-  TapeScalar zt[kN];
-  TapeScalar ft[kM];
-  for (int i = 0; i < kN; ++i) zt[i] = TapeScalar::input(z[i]);  // inputs are nodes 1 … kN
+  TapeScalar zt[F::kN];
+  for (int i = 0; i < F::kN; ++i) zt[i] = TapeScalar::input(z[i]);
   f(zt, ft);
+}
+
+// f(z) into fz and its dense Jacobian into J (kM × kN, row-major): one recording, then ⌈kM / K⌉
+// reverse sweeps, each carrying the adjoints of K output rows at once (ā_a += ā_c ∂c/∂a per row).
+// Reverse rather than forward: a block's rows are fewer than its inputs (the equations of motion:
+// n_v + n_c rows of 3 n_v + n_c inputs).
+template <int K, class F>
+void value_and_jacobian(const F& f, const double* z, double* fz, double* J) {
+  constexpr int kN = F::kN, kM = F::kM;
+  TapeScalar ft[kM];
+  record_tape(f, z, ft);
+  const std::vector<TapeNode>& tape = hessian_tape();
+  const size_t T = tape.size();
+  for (int r = 0; r < kM; ++r) fz[r] = ft[r].value();
+  static std::vector<double> bar;
+  for (int r0 = 0; r0 < kM; r0 += K) {
+    const int count = std::min(K, kM - r0);
+    bar.assign(T * K, 0.0);
+    for (int c = 0; c < count; ++c) bar[static_cast<size_t>(ft[r0 + c].node()) * K + static_cast<size_t>(c)] += 1.0;
+    for (size_t i = T; i-- > static_cast<size_t>(kN) + 1;) {
+      const TapeNode& n = tape[i];
+      const double* bi = &bar[i * K];
+      double* ba = &bar[static_cast<size_t>(n.a) * K];
+      double* bb = &bar[static_cast<size_t>(n.b) * K];
+      for (int k = 0; k < K; ++k) {
+        const double w = bi[k];
+        ba[k] += w * n.pa;
+        bb[k] += w * n.pb;
+      }
+    }
+    for (int c = 0; c < count; ++c) {
+      for (int a = 0; a < kN; ++a) J[(r0 + c) * kN + a] = bar[static_cast<size_t>(1 + a) * K + static_cast<size_t>(c)];
+    }
+  }
+}
+
+// Columns 0 … n_columns − 1 of H = ∇²(μᵀ f)(z), written to H[a · ld + j] for every input a
+// (0 … kN − 1): one recording of f, then K columns per pair of sweeps.
+template <int K, class F>
+void hessian_columns(const F& f, const double* z, const double* mu, int n_columns, double* H, int ld) {
+  constexpr int kN = F::kN, kM = F::kM;
+  TapeScalar ft[kM];
+  record_tape(f, z, ft);
+  const std::vector<TapeNode>& tape = hessian_tape();
   const size_t T = tape.size();
 
   // 1. Adjoints ā (the gradient of φ with respect to every node).

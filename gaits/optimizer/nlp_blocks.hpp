@@ -3,15 +3,16 @@
 //
 // Every constraint row (and nothing else) is a sum of block contributions. A block reads a fixed
 // list of global variables z_b and adds f_b(z_b) (M rows) to a fixed list of global rows. Its dense
-// Jacobian ∂f_b/∂z_b comes from forward-mode AutoDiff with a FIXED-size derivative vector
-// (Eigen::AutoDiffScalar<Matrix<double, C, 1>>), seeded C variables per pass (chunking), so an
-// exact first derivative costs ⌈N/C⌉ evaluations in AD. The Jacobian structure of the NLP is the
+// Jacobian ∂f_b/∂z_b is exact, by reverse-mode automatic differentiation on a tape
+// (gaits/optimizer/hessian_tape.hpp): one recording of the functor, then ⌈M / K⌉ reverse sweeps of
+// K rows each. (Forward-mode Eigen::AutoDiffScalar with 24-wide derivative vectors, used before,
+// made the Jacobian half of the full model's solve time.) The Jacobian structure of the NLP is the
 // union of the blocks' dense (row, variable) pairs, de-duplicated.
 //
 // Sparsity: a block's dense Jacobian is mostly structurally zero (a left-leg row of the equations
 // of motion does not see the right leg's accelerations, a contact row sees one leg). finalize()
 // probes every block's Jacobian at kSparsityProbes random points near x0 and keeps the entries
-// that are non-zero at any of them; forward-mode AD returns exact zeros for entries that do not
+// that are non-zero at any of them; the tape returns exact zeros for entries that do not
 // depend on a variable, and an analytic entry that vanishes at several random points is zero
 // everywhere (with probability one). The Hessian of block b can only be non-zero at (a, j) if some
 // row uses both z_a and z_j, so its structure follows from the Jacobian's. Fewer non-zeros make
@@ -21,17 +22,14 @@
 // lists its variables with the NONLINEAR ones first (n_nonlinear of them); the remaining ones enter
 // affinely once the nonlinear ones are fixed (e.g. q̈, u, λ in the equations of motion), so every
 // non-zero of H_b has at least one nonlinear index. The columns H_b[:, j], j < n_nonlinear, are
-// central differences of the AD gradient g(z) = J_b(z)ᵀ μ_b:
+// central differences of the gradient g(z) = J_b(z)ᵀ μ_b:
 //     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
 // whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative. That is the generic fallback
 // (Block::hessian_columns); AD blocks compute the same columns exactly and far cheaper by
 // second-order reverse AD on a tape (gaits/optimizer/hessian_tape.hpp): one recording of the
-// functor, then K = kHessianDirections columns per pair of sweeps over the tape, against
-// 2 · ⌈N / 24⌉ forward passes per column. The
-// symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_hessian_tape.cpp
+// functor, then K = kHessianDirections columns per pair of sweeps over the tape, against two
+// Jacobians per column. The symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_hessian_tape.cpp
 // checks the tape against the differences on every block of both models' NLPs.
-#include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -46,6 +44,7 @@ namespace gaits::opt {
 
 constexpr double kHessianStep = 1e-5;
 constexpr int kHessianDirections = 8;
+constexpr int kJacobianRows = 8;  // adjoint rows per reverse sweep
 constexpr int kSparsityProbes = 3;
 
 class Block {
@@ -66,11 +65,6 @@ class Block {
 template <class F>
 class AdBlock final : public Block {
  public:
-  static constexpr int kN = F::kN;
-  static constexpr int kM = F::kM;
-  static constexpr int kChunk = kN < 24 ? kN : 24;
-  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, kChunk, 1>>;
-
   AdBlock(F f, std::vector<int> v, std::vector<int> r, int nonlinear) : f_(std::move(f)) {
     vars = std::move(v);
     rows = std::move(r);
@@ -82,23 +76,7 @@ class AdBlock final : public Block {
       f_(z, f);
       return;
     }
-    AD za[kN];
-    AD fa[kM];
-    for (int first = 0; first < kN; first += kChunk) {
-      for (int i = 0; i < kN; ++i) {
-        za[i].value() = z[i];
-        za[i].derivatives().setZero();
-        if (i >= first && i < first + kChunk) za[i].derivatives()(i - first) = 1.0;
-      }
-      f_(za, fa);
-      const int cols = std::min(kChunk, kN - first);
-      for (int r = 0; r < kM; ++r) {
-        f[r] = fa[r].value();
-        for (int c = 0; c < cols; ++c) {
-          J[r * kN + first + c] = fa[r].derivatives().size() > 0 ? fa[r].derivatives()(c) : 0.0;
-        }
-      }
-    }
+    value_and_jacobian<kJacobianRows>(f_, z, f, J);
   }
 
   // Exact columns by second-order reverse AD: one recording, kHessianDirections per sweep pair.

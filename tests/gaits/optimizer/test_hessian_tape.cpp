@@ -1,7 +1,8 @@
-// The exact Hessian by second-order reverse AD on a tape (gaits/optimizer/hessian_tape.hpp) against
-// two independent references: closed-form second derivatives of elementary functions, and central
-// differences of the forward-mode AD gradient (Block::hessian_columns, the generic fallback) on
-// every nonlinear block of both models' gait NLPs.
+// The tape (gaits/optimizer/hessian_tape.hpp) against independent references: its Jacobians against
+// central differences of the functors evaluated in double, on every block of both models' gait
+// NLPs; its Hessians against closed-form second derivatives of elementary functions and against
+// central differences of the gradient (Block::hessian_columns, the generic fallback) on every
+// nonlinear block.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -111,13 +112,64 @@ TEST(HessianTape, ConstantAndLinearOutputsHaveZeroHessian) {
   for (double h : H) DOUBLES_EQUAL(0.0, h, 0.0);
 }
 
+// Every block of the gait NLPs at a perturbed initial point: the tape's Jacobian against central
+// differences of f, step 1e-5 · max(1, |z_j|): the full model's f carries ≈ 1e-12 of rounding
+// noise from its loop-closure solve, which a step of 1e-6 turns into 1e-6 errors in the difference.
+template <CassieModelKind kKind>
+void check_every_jacobian() {
+  const test_support::ScopedAllowEigenHeap allow_heap;  // host-only NLP construction
+  gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kKind);
+  st.ds_intervals = 2;
+  st.ss_intervals = 2;
+  gaits::opt::GaitProblem<kKind> problem(st);
+  const gaits::opt::BlockNlp& nlp = problem.nlp();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> x = nlp.x0;
+  for (double& xi : x) xi += 0.02 * u(rng);
+  int checked = 0;
+  for (const std::unique_ptr<Block>& b : nlp.blocks) {
+    const int n = static_cast<int>(b->vars.size()), m = static_cast<int>(b->rows.size());
+    std::vector<double> z(n), f(m), f_plain(m), fp(m), fm(m), J(static_cast<size_t>(m * n));
+    for (int i = 0; i < n; ++i) z[i] = x[b->vars[i]];
+    b->evaluate(z.data(), f.data(), J.data());
+    b->evaluate(z.data(), f_plain.data(), nullptr);
+    for (int r = 0; r < m; ++r) DOUBLES_EQUAL(f_plain[r], f[r], 1e-12 * (1.0 + std::fabs(f_plain[r])));
+    for (int j = 0; j < n; ++j) {
+      const double zj = z[j], eps = 1e-5 * std::max(1.0, std::fabs(zj));
+      z[j] = zj + eps;
+      b->evaluate(z.data(), fp.data(), nullptr);
+      z[j] = zj - eps;
+      b->evaluate(z.data(), fm.data(), nullptr);
+      z[j] = zj;
+      for (int r = 0; r < m; ++r) {
+        const double fd = (fp[r] - fm[r]) / (2.0 * eps), tape = J[static_cast<size_t>(r * n + j)];
+        if (std::fabs(tape - fd) > 1e-6 * std::max(1.0, std::fabs(fd))) {
+          FAIL_TEST(("block rows " + nlp.row_label[b->rows[0]] + ", row " + std::to_string(r) + " column " +
+                     std::to_string(j) + ": tape " + std::to_string(tape) + " vs differences " + std::to_string(fd))
+                        .c_str());
+        }
+      }
+    }
+    ++checked;
+  }
+  CHECK(checked > 50);
+}
+
+TEST(HessianTape, JacobianEqualsFiniteDifferencesOnEverySimpleModelBlock) {
+  check_every_jacobian<CassieModelKind::kSimple>();
+}
+
+TEST(HessianTape, JacobianEqualsFiniteDifferencesOnEveryFullModelBlock) {
+  check_every_jacobian<CassieModelKind::kFull>();
+}
+
 // Every block of the gait NLPs with a nonlinear part, at a perturbed initial point with random
 // multipliers: the tape's columns against central differences of the AD gradient (their error is
 // ≈ 1e-10 relative: kHessianStep 1e-5). Small grids (DS 2 / SS 2 intervals) contain every block kind.
 template <CassieModelKind kKind>
 void check_every_block() {
-  // Host-only code: building the NLP and the forward-mode reference allocate (Eigen's AutoDiff atan2
-  // returns a dynamic-size derivative vector).
+  // Host-only code: building the NLP allocates.
   const test_support::ScopedAllowEigenHeap allow_heap;
   gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kKind);
   st.ds_intervals = 2;

@@ -2,9 +2,9 @@
 # The gait optimizer's self-tests, in the test runner's protocol (last line "TEST-COUNTS p f"):
 #  1. IPOPT's derivative checker (first order: our AD Jacobian against IPOPT's finite differences)
 #     on a small instance of each model (DS 2, SS 3 intervals), at the initial point;
-#  2. determinism: the simple model's stepping gait solved twice, fingerprints of the solution
-#     vectors (FNV-1a of the doubles' bytes) must be identical and the status optimal; the full
-#     model's first 20 iterations twice, identical (a full solve takes minutes: make bench-gaits).
+#  2. determinism: each model's stepping gait solved twice from a cold start (≈ 4 s and ≈ 15–20 s
+#     with the Gauss-Newton Hessian), fingerprints of the solution vectors (FNV-1a of the doubles'
+#     bytes) must be identical and the status optimal.
 set -uo pipefail
 opt=$(realpath "${1:-build/host/gait-opt}")
 passed=0
@@ -20,7 +20,7 @@ check() {  # name, condition (0 = pass)
 # Independent runs, two at a time (2-core CI machine): the checks, then the two solves.
 for model in simple full; do "$opt" --model "$model" --check --ds 2 --ss 3 > "check_$model.log" 2>&1 & done
 wait
-for run in 1 2; do "$opt" --model full --quiet --max-iter 20 > "full_$run.log" 2>&1 & done
+for run in 1 2; do "$opt" --model full --quiet --max-iter 3000 > "full_$run.log" 2>&1 & done
 wait
 for model in simple full; do
   grep -q "No errors detected by derivative checker" "check_$model.log"
@@ -36,9 +36,10 @@ f1=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_1.log)
 f2=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_2.log)
 [ -n "$f1" ] && [ "$f1" = "$f2" ]
 check "simple model solves to optimal, bit-identical twice ($f1 / $f2)" $?
-g1=$(sed -nE 's/.*Maximum_Iterations_Exceeded, 20 iterations.*solution ([0-9a-f]+)$/\1/p' full_1.log)
-g2=$(sed -nE 's/.*Maximum_Iterations_Exceeded, 20 iterations.*solution ([0-9a-f]+)$/\1/p' full_2.log)
+for run in 1 2; do tail -n 1 "full_$run.log"; done
+g1=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' full_1.log)
+g2=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' full_2.log)
 [ -n "$g1" ] && [ "$g1" = "$g2" ]
-check "full model's first 20 iterations bit-identical twice ($g1 / $g2)" $?
+check "full model solves to optimal, bit-identical twice ($g1 / $g2)" $?
 echo "TEST-COUNTS $passed $failed"
 [ "$failed" -eq 0 ]

@@ -5,7 +5,11 @@
 # tables are only ever replaced by optimal ones. Review `git diff gaits/` before committing.
 set -euo pipefail
 bin=build/host
-"$bin/gait-opt" --model full --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
+# The full model seeded by the simple model's solution on the full model's grid: from the standing
+# guess the Gauss-Newton solve ends in either of two local optima (cost 24.87 or 29.63, T_ds 0.03 or
+# 0.08 s) depending on rounding (the MUMPS ordering decides); seeded, it found 24.87 with every
+# ordering tried (docs/gaits.md).
+"$bin/gait-opt" --model full --seed-simple --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
 # The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both.
 "$bin/gait-library" --out gaits/gait_library_table.cpp \
   --stepping-table gaits/gait_table_stepping_simple.cpp kGaitSteppingSimple

@@ -141,6 +141,7 @@ struct GaitSolution {
   std::vector<double> z;               // the raw NLP vector (warm starts)
   double cost = 0;
   std::string status;
+  std::string hessian;  // the step's Hessian model (hessian_model_name)
   int iterations = 0;
   double ipopt_seconds = 0, eval_seconds = 0, total_seconds = 0;
   double max_violation = 0;

@@ -12,6 +12,7 @@ GaitSolution solve_model(const GaitSettings& settings, const SolverOptions& opti
   if (!r.z.empty()) problem.extract(r.z, s);
   s.cost = r.objective;
   s.status = r.status;
+  s.hessian = hessian_model_name(options.hessian);
   s.optimal = r.optimal;
   s.iterations = r.iterations;
   s.ipopt_seconds = r.ipopt_seconds;

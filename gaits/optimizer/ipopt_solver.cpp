@@ -17,14 +17,19 @@ namespace {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(BlockNlp& nlp, SolveResult& result) : nlp_(nlp), result_(result) {}
+  Adapter(BlockNlp& nlp, SolveResult& result, bool gauss_newton)
+      : nlp_(nlp), result_(result), gauss_newton_(gauss_newton) {
+    for (int i = 0; i < nlp_.num_vars && gauss_newton_; ++i) {
+      if (nlp_.objective_weight[static_cast<size_t>(i)] > 0.0) objective_diagonal_.push_back(i);
+    }
+  }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = nlp_.num_vars;
     m = nlp_.num_rows;
     nnz_jac = static_cast<Ipopt::Index>(nlp_.jac_row.size());
-    nnz_h = static_cast<Ipopt::Index>(nlp_.hess_row.size());
+    nnz_h = static_cast<Ipopt::Index>(gauss_newton_ ? objective_diagonal_.size() : nlp_.hess_row.size());
     style = C_STYLE;
     return true;
   }
@@ -86,6 +91,18 @@ class Adapter : public Ipopt::TNLP {
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index,
               const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
               Ipopt::Number* values) override {
+    if (gauss_newton_) {  // σ ∇²f = σ diag(w) on the weighted variables (HessianModel::kGaussNewton)
+      for (size_t k = 0; k < objective_diagonal_.size(); ++k) {
+        const int i = objective_diagonal_[k];
+        if (values == nullptr) {
+          iRow[k] = i;
+          jCol[k] = i;
+        } else {
+          values[k] = sigma * nlp_.objective_weight[static_cast<size_t>(i)];
+        }
+      }
+      return true;
+    }
     if (values == nullptr) {
       for (size_t k = 0; k < nlp_.hess_row.size(); ++k) {
         iRow[k] = nlp_.hess_row[k];
@@ -115,9 +132,30 @@ class Adapter : public Ipopt::TNLP {
  private:
   BlockNlp& nlp_;
   SolveResult& result_;
+  bool gauss_newton_;
+  std::vector<int> objective_diagonal_;  // kGaussNewton: the variables with w > 0
 };
 
 }  // namespace
+
+const char* hessian_model_name(HessianModel h) {
+  switch (h) {
+    case HessianModel::kLbfgs: return "lbfgs";
+    case HessianModel::kExact: return "exact";
+    case HessianModel::kGaussNewton: return "gauss-newton";
+  }
+  return "?";
+}
+
+bool parse_hessian_model(const std::string& name, HessianModel* h) {
+  for (HessianModel m : {HessianModel::kLbfgs, HessianModel::kExact, HessianModel::kGaussNewton}) {
+    if (name == hessian_model_name(m)) {
+      *h = m;
+      return true;
+    }
+  }
+  return false;
+}
 
 double max_violation(const BlockNlp& nlp, const std::vector<double>& z) {
   std::vector<double> g(static_cast<size_t>(nlp.num_rows));
@@ -174,7 +212,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   opt.SetStringValue("linear_solver", "mumps");
   opt.SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
   opt.SetIntegerValue("mumps_mem_percent", 50);
-  opt.SetStringValue("hessian_approximation", o.exact_hessian ? "exact" : "limited-memory");
+  opt.SetStringValue("hessian_approximation", o.hessian == HessianModel::kLbfgs ? "limited-memory" : "exact");
   opt.SetIntegerValue("limited_memory_max_history", o.lbfgs_history);
   opt.SetStringValue("mu_strategy", "adaptive");
   if (o.user_scaling) opt.SetStringValue("nlp_scaling_method", "user-scaling");
@@ -186,7 +224,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   opt.SetStringValue("honor_original_bounds", "no");
   if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
   if (o.derivative_test) {
-    opt.SetStringValue("derivative_test", o.exact_hessian ? "second-order" : "first-order");
+    opt.SetStringValue("derivative_test", o.hessian == HessianModel::kExact ? "second-order" : "first-order");
     opt.SetNumericValue("derivative_test_tol", o.derivative_test_tol);
     opt.SetStringValue("derivative_test_print_all", "no");
     opt.SetNumericValue("derivative_test_perturbation", 1e-7);
@@ -202,7 +240,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   }
   nlp.eval_seconds = 0.0;
   nlp.eval_calls = 0;
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, result, o.hessian == HessianModel::kGaussNewton);
   // Deterministic ordering: SCOTCH 7 orders with threads by default, and their interleaving
   // changes the ordering, hence the factors' rounding, run to run (the full model's iterate after
   // one iteration differed in every run). One thread makes it bit-identical and is no slower on

@@ -1,7 +1,7 @@
 #pragma once
 // IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with its
 // automatic ordering and single-threaded SCOTCH (deterministic), mumps_mem_percent 50, user
-// scaling, L-BFGS Hessian with 20 pairs.
+// scaling, and the Hessian model of the step (HessianModel below).
 #include <string>
 #include <vector>
 
@@ -9,22 +9,34 @@
 
 namespace gaits::opt {
 
+// What IPOPT's step uses for the Hessian of the Lagrangian L = σ f + Σ μ_i g_i:
+//  - kLbfgs: IPOPT's limited-memory quasi-Newton approximation of ∇²L;
+//  - kExact: ∇²L itself, the constraints' curvature by the tape (hessian_tape.hpp);
+//  - kGaussNewton: σ ∇²f only. The gait objective ½ Σ w_i z_i² is a sum of squares, so this is the
+//    constrained Gauss-Newton method: the step minimises the objective's exact quadratic model
+//    subject to the linearised constraints, and drops Σ μ_i ∇²g_i. The model is positive
+//    semidefinite and constant (no second derivatives, no inertia correction for curvature), and
+//    the KKT matrix is as sparse as the Jacobian makes it. Convergence is linear rather than
+//    superlinear, at a rate set by the neglected curvature; IPOPT's filter line search keeps it
+//    global, and the point it stops at is a KKT point of the same NLP (the optimality test uses
+//    the true gradient of L). Measured fastest for the same optimum on both models (docs/gaits.md).
+enum class HessianModel { kLbfgs, kExact, kGaussNewton };
+const char* hessian_model_name(HessianModel h);          // "lbfgs", "exact", "gauss-newton"
+bool parse_hessian_model(const std::string& name, HessianModel* h);
+
 struct SolverOptions {
-  // L-BFGS: measured faster for the same optimum on this NLP (the FD-of-AD exact Hessian costs
-  // ≈ 0.9 s per iteration and needs heavy inertia regularisation; docs/gaits.md).
-  bool exact_hessian = false;
+  HessianModel hessian = HessianModel::kGaussNewton;
   int lbfgs_history = 20;  // IPOPT's default 6: 394 → 357 iterations on the full model
   double tol = 1e-6;
   double constr_viol_tol = 1e-6;
   int max_iter = 1000;
   int print_level = 5;  // IPOPT's per-iteration lines
-  // MUMPS's automatic choice (7). Debian's sequential MUMPS has no METIS (5 falls back to the
-  // same choice); it picks AMF for the simple model's KKT system and SCOTCH for the full model's
-  // (identical iterates to forcing 2 and 3). SCOTCH runs single-threaded (solve_with_ipopt sets
-  // SCOTCH_PTHREAD_NUMBER=1), which makes both deterministic. Over the full model's first 30
-  // iterations IPOPT took 1.9 s with SCOTCH, 4.5 s with PORD (4), 6.3 s with AMF (2), 22.4 s with
-  // QAMD (6): docs/gaits.md.
-  int mumps_pivot_order = 7;
+  // MUMPS's fill-reducing ordering (ICNTL(7)): SCOTCH (3). IPOPT seconds per Gauss-Newton
+  // iteration (docs/gaits.md): simple model SCOTCH 44 ms, PORD (4) 41, AMF (2, MUMPS's automatic
+  // choice for it) 65, AMD (0) 69, QAMD (6) 143; full model SCOTCH 69 ms (the automatic choice),
+  // PORD 212. Debian's sequential MUMPS has no METIS. SCOTCH runs single-threaded (solve_with_ipopt
+  // sets SCOTCH_PTHREAD_NUMBER=1), which makes it deterministic.
+  int mumps_pivot_order = 3;
   bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;

@@ -42,10 +42,10 @@ bool write_gait_library(const std::vector<GaitSolution>& s, const std::vector<Li
                "// %s model, %d entries, v_x grid %.3f .. %.3f m/s (step %.3f m/s), v_y = 0 in every entry: the\n"
                "// one-step orbit closes through the mirroring relabelling, so the average lateral velocity over\n"
                "// two steps is zero by construction (a v_y grid needs a two-step formulation).\n"
-               "// Solved with IPOPT, L-BFGS Hessian; settings hash of each entry below (only v_x differs).\n"
+               "// Solved with IPOPT, %s Hessian; settings hash of each entry below (only v_x differs).\n"
                "//\n"
                "//   v_x [m/s]  status            iterations  max violation  cost          seconds  route\n",
-               command.c_str(), s[0].model.c_str(), n, s.front().vx_mps, s.back().vx_mps, step);
+               command.c_str(), s[0].model.c_str(), n, s.front().vx_mps, s.back().vx_mps, step, s[0].hessian.c_str());
   for (int i = 0; i < n; ++i) {
     const GaitSolution& g = s[static_cast<size_t>(i)];
     std::fprintf(f, "//   %+8.3f   %-17s %10d  %13.3g  %-12.9g  %7.1f  %s (%s)\n", g.vx_mps, g.status.c_str(),

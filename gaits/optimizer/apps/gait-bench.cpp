@@ -1,11 +1,13 @@
-// gait-bench: the paper's Table 1, side by side. Solves the stepping-in-place gait of the simple
-// model (L-BFGS, then the exact Hessian) and the full model from a cold start (the standing
-// guess), then the full model seeded by the
-// simple solution (the seeding is counted in its time), and prints iterations, seconds inside
-// IPOPT, seconds in our function evaluations and the total wall time next to FROST's figures
-// (i7-6820HQ). One process, one thread: the figures are single-core.
+// gait-bench: the paper's Table 1, side by side. Solves the stepping-in-place gait of each model
+// from a cold start (the standing guess) with each Hessian model of the step
+// (gaits/optimizer/ipopt_solver.hpp: Gauss-Newton, the default, then L-BFGS and, for the simple
+// model, the exact Hessian), then the full model seeded by the simple solution (the seeding is
+// counted in its time), and prints iterations, seconds inside IPOPT, seconds in our function
+// evaluations and the total wall time next to FROST's figures (i7-6820HQ). One process, one
+// thread: the figures are single-core.
 //   build/host/gait-bench [--out build/bench/gaits.txt]
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <string>
 
@@ -24,7 +26,7 @@ std::string row(const char* label, const PaperRow& paper, const gaits::opt::Gait
                 int iterations) {
   char buf[512];
   const double paper_total = paper.ipopt_s + paper.eval_s;
-  std::snprintf(buf, sizeof buf, "%-22s %5d %7.1f %7.1f %7.1f | %5d %7.2f %7.2f %7.2f | %6.0fx  %s, violation %.2g, cost %.6g",
+  std::snprintf(buf, sizeof buf, "%-24s %5d %7.1f %7.1f %7.1f | %5d %7.2f %7.2f %7.2f | %6.0fx  %s, violation %.2g, cost %.6g",
                 label, paper.iterations, paper.ipopt_s, paper.eval_s, paper_total, iterations, s.ipopt_seconds,
                 s.eval_seconds, total_s, paper_total / total_s, s.status.c_str(), s.max_violation, s.cost);
   return buf;
@@ -51,50 +53,60 @@ int main(int argc, char** argv) {
   options.max_iter = 3000;
   const GaitSettings simple_settings = default_gait_settings(CassieModelKind::kSimple);
   const GaitSettings full_settings = default_gait_settings(CassieModelKind::kFull);
-  // CPU seconds of this process next to the wall times: on a shared machine wall time includes
-  // waiting for the core, CPU time does not.
-  double cpu_s[4];
-  std::clock_t c0 = std::clock();
-  const GaitSolution simple = solve_gait(CassieModelKind::kSimple, simple_settings, options);
-  cpu_s[0] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  // The simple model with the exact Hessian (the tape, gaits/optimizer/hessian_tape.hpp) as well:
-  // it converges there in a fraction of L-BFGS's iterations. Not for the full model, where IPOPT's
-  // factorisations of the denser KKT system made it slower (docs/gaits.md, Table 1).
-  SolverOptions exact = options;
-  exact.exact_hessian = true;
-  c0 = std::clock();
-  const GaitSolution simple_exact = solve_gait(CassieModelKind::kSimple, simple_settings, exact);
-  cpu_s[3] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  c0 = std::clock();
-  const GaitSolution full = solve_gait(CassieModelKind::kFull, full_settings, options);
-  cpu_s[1] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  // The seed is mapped node by node, so the simple model is solved again on the full model's grid.
-  c0 = std::clock();
-  const GaitSolution seed = solve_gait(CassieModelKind::kSimple, full_settings, options);
-  const GaitSolution seeded = solve_gait(CassieModelKind::kFull, full_settings, options, &seed);
-  cpu_s[2] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-
+  // The exact Hessian only for the simple model: on the full model the cold solve took 246
+  // iterations and 773 s (docs/gaits.md).
+  struct Case {
+    const char* label;
+    CassieModelKind kind;
+    HessianModel hessian;
+    bool seeded;  // the full model seeded by the simple model on the full model's grid
+  };
+  const Case cases[] = {
+      {"simple", CassieModelKind::kSimple, HessianModel::kGaussNewton, false},
+      {"simple, L-BFGS", CassieModelKind::kSimple, HessianModel::kLbfgs, false},
+      {"simple, exact", CassieModelKind::kSimple, HessianModel::kExact, false},
+      {"full", CassieModelKind::kFull, HessianModel::kGaussNewton, false},
+      {"full, L-BFGS", CassieModelKind::kFull, HessianModel::kLbfgs, false},
+      {"full, seeded by simple", CassieModelKind::kFull, HessianModel::kGaussNewton, true},
+  };
   std::string report;
   report += "# make bench-gaits: Table 1 of the paper (FROST + IPOPT/ma57, i7-6820HQ) next to this optimizer\n";
-  report += "# (IPOPT/MUMPS, L-BFGS Hessian unless the row says exact, one core of this machine). Seconds are\n"
-            "# wall time; 'eval' is inside our functions.\n";
-  report += "#                        --------- paper ---------- | ----------- ours ----------- | speed-up\n";
-  report += "# model                  iter   IPOPT    eval   total |  iter   IPOPT    eval   total |\n";
-  report += row("simple (cold)", kPaper[0], simple, simple.total_seconds, simple.iterations) + "\n";
-  report += row("simple (cold, exact)", kPaper[0], simple_exact, simple_exact.total_seconds, simple_exact.iterations) + "\n";
-  report += row("full (cold)", kPaper[1], full, full.total_seconds, full.iterations) + "\n";
-  GaitSolution both = seeded;
-  both.ipopt_seconds += seed.ipopt_seconds;
-  both.eval_seconds += seed.eval_seconds;
-  report += row("full (seeded by simple)", kPaper[1], both, seed.total_seconds + seeded.total_seconds,
-                seed.iterations + seeded.iterations) + "\n";
-  char cpu[200];
-  std::snprintf(cpu, sizeof cpu,
-                "# CPU seconds of this process: simple %.2f, simple exact %.2f, full %.2f, full seeded (incl. simple) %.2f\n",
-                cpu_s[0], cpu_s[3], cpu_s[1], cpu_s[2]);
-  report += cpu;
-  report += "# goals (issue 6): simple <= 1 s, full <= 10 s total\n";
+  report += "# (IPOPT/MUMPS, one core of this machine; Hessian model Gauss-Newton unless the row says\n"
+            "# otherwise). Seconds are wall time; 'eval' is inside our functions; 'cpu' is this process's CPU\n"
+            "# time (on a shared machine wall time includes waiting for the core).\n";
+  report += "#                          --------- paper ---------- | ----------- ours ----------- | speed-up\n";
+  report += "# model (cold start)       iter   IPOPT    eval   total |  iter   IPOPT    eval   total |\n";
   std::fputs(report.c_str(), stdout);
+  auto add = [&report](const std::string& line) {  // rows appear as they are measured
+    report += line;
+    std::fputs(line.c_str(), stdout);
+    std::fflush(stdout);
+  };
+  bool cold_ok = true;
+  for (const Case& c : cases) {
+    SolverOptions o = options;
+    o.hessian = c.hessian;
+    const GaitSettings& settings = c.kind == CassieModelKind::kFull ? full_settings : simple_settings;
+    const std::clock_t c0 = std::clock();
+    GaitSolution seed;
+    // The seed is mapped node by node, so the simple model is solved again on the full model's grid.
+    if (c.seeded) seed = solve_gait(CassieModelKind::kSimple, full_settings, o);
+    GaitSolution s = solve_gait(c.kind, settings, o, c.seeded ? &seed : nullptr);
+    const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    const double total_s = s.total_seconds + seed.total_seconds;
+    const int iterations = s.iterations + seed.iterations;
+    s.ipopt_seconds += seed.ipopt_seconds;
+    s.eval_seconds += seed.eval_seconds;
+    char cpu[128];
+    std::snprintf(cpu, sizeof cpu, ", cpu %.2f s", cpu_s);
+    if (c.seeded) {
+      std::snprintf(cpu + std::strlen(cpu), sizeof cpu - std::strlen(cpu), ", seed %d it %.2f s", seed.iterations,
+                    seed.total_seconds);
+    }
+    add(row(c.label, kPaper[c.kind == CassieModelKind::kFull ? 1 : 0], s, total_s, iterations) + cpu + "\n");
+    if (!c.seeded && c.hessian == SolverOptions{}.hessian) cold_ok = cold_ok && s.optimal;
+  }
+  add("# goals (issue 6): simple <= 1 s, full <= 10 s total\n");
   if (std::FILE* f = std::fopen(out.c_str(), "w")) {
     std::fputs(report.c_str(), f);
     std::fclose(f);
@@ -102,6 +114,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;
   }
-  // Exit status: the cold solves (what Table 1 compares); the seeded run is information.
-  return simple.optimal && simple_exact.optimal && full.optimal ? 0 : 1;
+  // Exit status: the cold solves with the default Hessian model (what Table 1 compares); the other
+  // rows are information.
+  return cold_ok ? 0 : 1;
 }

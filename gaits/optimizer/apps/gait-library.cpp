@@ -122,10 +122,6 @@ int main(int argc, char** argv) {
   bool fallback = true, cold = false, dry_run = false;
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
-  // L-BFGS: the exact Hessian (--exact-hessian) solves vx = 0 cold in 34 iterations, but took 378
-  // and 107 for the warm 0.2 and 0.4 (L-BFGS 208, 205), and cold 0.4 found a worse optimum
-  // (docs/gaits.md, 2026-12-14).
-  run.options.exact_hessian = false;
   run.options.print_level = 0;
   // Measured (full model, vx 0 → 0.2 warm): 2035 iterations to optimal; at IPOPT's default 1000
   // the solve stops at violation 8.7e-4 (and a 0.1 bridge at 7.8e-6). Cold, vx = 0 takes 357.
@@ -146,7 +142,7 @@ int main(int argc, char** argv) {
     else if (a == "--cold") cold = true;
     else if (a == "--dry-run") dry_run = true;
     else if (a == "--verbose") run.options.print_level = 5;
-    else if (a == "--exact-hessian") run.options.exact_hessian = true;
+    else if (a == "--hessian" && has && parse_hessian_model(argv[i + 1], &run.options.hessian)) ++i;
     else if (a == "--stepping-table" && i + 2 < argc) {
       stepping_file = argv[++i];
       stepping_symbol = argv[++i];
@@ -156,13 +152,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--out FILE]\n"
                    "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
-                   "          [--exact-hessian]\n"
+                   "          [--hessian lbfgs|exact|gauss-newton]\n"
                    "          [--stepping-table FILE SYMBOL]\n",
                    argv[0]);
       return 2;
     }
     command += " " + a;
-    if (a != "--no-fallback" && a != "--cold" && a != "--dry-run" && a != "--verbose" && a != "--exact-hessian") command += std::string(" ") + argv[i];
+    if (a != "--no-fallback" && a != "--cold" && a != "--dry-run" && a != "--verbose") command += std::string(" ") + argv[i];
   }
   if (model != "full" && model != "simple") {
     std::fprintf(stderr, "--model must be simple or full\n");
@@ -187,7 +183,7 @@ int main(int argc, char** argv) {
   std::vector<double> grid(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) grid[static_cast<size_t>(i)] = (i - below) * vx_step;
   std::printf("%s model, %d speeds %+.3f .. %+.3f m/s step %.3f, %s Hessian, max_iter %d%s\n", model.c_str(), n,
-              grid.front(), grid.back(), vx_step, run.options.exact_hessian ? "exact" : "L-BFGS", run.options.max_iter,
+              grid.front(), grid.back(), vx_step, hessian_model_name(run.options.hessian), run.options.max_iter,
               cold ? ", every speed cold" : "");
   std::vector<GaitSolution> sol(static_cast<size_t>(n));
   std::vector<LibraryEntryReport> rep(static_cast<size_t>(n));

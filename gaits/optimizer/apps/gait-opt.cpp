@@ -1,10 +1,11 @@
 // gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
-//   build/host/gait-opt --model simple|full [--vx V] [--exact-hessian] [--seed-simple]
+//   build/host/gait-opt --model simple|full [--vx V] [--hessian lbfgs|exact|gauss-newton] [--seed-simple]
 //                       [--table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple]
 // --rank prints the numerical rank of the active constraints at the solution and the dependent
 // rows (gaits/optimizer/active_rank.hpp).
+// --hessian picks the step's Hessian model (gaits/optimizer/ipopt_solver.hpp; default gauss-newton).
 // --check runs IPOPT's derivative checker at the initial point (first order; second order too with
-// --exact-hessian) and no iterations.
+// --hessian exact) and no iterations.
 // --ds, --ss, --lift and --swing-spring-accel override the model's default settings
 // (gaits/optimizer/gait_problem.hpp has what each means and what was measured with it).
 #include <cstdio>
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
       settings.pelvis_z_lo_m = std::atof(argv[++i]);
       settings.pelvis_z_hi_m = std::atof(argv[++i]);
     }
-    else if (a == "--exact-hessian") options.exact_hessian = true;
+    else if (a == "--hessian" && i + 1 < argc && parse_hessian_model(argv[i + 1], &options.hessian)) ++i;
     else if (a == "--seed-simple") seed_simple = true;
     else if (a == "--quiet") options.print_level = 0;
     else if (a == "--rank") options.rank_report = true;
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else if (a == "--swing-spring-accel" && i + 1 < argc) settings.swing_spring_max_accel_radps2 = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI] [--exact-hessian]\n"
+      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI]\n"
+                   "          [--hessian lbfgs|exact|gauss-newton]\n"
                    "          [--seed-simple] [--quiet]\n"
                    "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
                    "          [--swing-spring-accel RAD_PER_S2]\n"
@@ -83,7 +85,14 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "not optimal; table not written\n");
       return 1;
     }
-    if (!write_gait_table(s, symbol, table)) {
+    std::string generator = "build/host/gait-opt";
+    if (!seed.z.empty()) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (seeded by the simple model: %d iterations, %.1f s)", seed.iterations,
+                    seed.total_seconds);
+      generator += buf;
+    }
+    if (!write_gait_table(s, symbol, table, generator)) {
       std::fprintf(stderr, "cannot write %s\n", table.c_str());
       return 1;
     }

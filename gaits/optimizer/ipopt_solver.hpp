@@ -1,7 +1,7 @@
 #pragma once
-// IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with its
-// automatic ordering and single-threaded SCOTCH (deterministic), mumps_mem_percent 50, user
-// scaling, and the Hessian model of the step (HessianModel below).
+// IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with a
+// single-threaded SCOTCH ordering (deterministic), mumps_mem_percent 50, user scaling, and the
+// Hessian model of the step (HessianModel below, Gauss-Newton by default).
 #include <string>
 #include <vector>
 

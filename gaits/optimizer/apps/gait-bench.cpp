@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
   }
   SolverOptions options;
   options.print_level = 0;
-  // The full model at DS 32 / SS 20 took 638–753 iterations to optimal, and one run did not finish
-  // in 1000: MUMPS's METIS ordering is not deterministic at that size (docs/gaits.md).
+  // The full model's L-BFGS cold solve took 1343 iterations at 31ecb93 (docs/gaits.md).
   options.max_iter = 3000;
   const GaitSettings simple_settings = default_gait_settings(CassieModelKind::kSimple);
   const GaitSettings full_settings = default_gait_settings(CassieModelKind::kFull);

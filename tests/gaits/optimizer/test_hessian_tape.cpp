@@ -80,6 +80,22 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
+// Small grids (DS 2 / SS 2 intervals) contain every block kind of the NLP.
+gaits::opt::GaitSettings small_grid_settings(CassieModelKind kind) {
+  gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kind);
+  st.ds_intervals = 2;
+  st.ss_intervals = 2;
+  return st;
+}
+
+// The NLP's initial point, every variable moved by up to ±0.02.
+std::vector<double> perturbed_start(const gaits::opt::BlockNlp& nlp, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> x = nlp.x0;
+  for (double& xi : x) xi += 0.02 * u(rng);
+  return x;
+}
+
 }  // namespace
 
 TEST_GROUP(HessianTape){};
@@ -118,15 +134,10 @@ TEST(HessianTape, ConstantAndLinearOutputsHaveZeroHessian) {
 template <CassieModelKind kKind>
 void check_every_jacobian() {
   const test_support::ScopedAllowEigenHeap allow_heap;  // host-only NLP construction
-  gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kKind);
-  st.ds_intervals = 2;
-  st.ss_intervals = 2;
-  gaits::opt::GaitProblem<kKind> problem(st);
+  gaits::opt::GaitProblem<kKind> problem(small_grid_settings(kKind));
   const gaits::opt::BlockNlp& nlp = problem.nlp();
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> x = nlp.x0;
-  for (double& xi : x) xi += 0.02 * u(rng);
+  const std::vector<double> x = perturbed_start(nlp, rng);
   int checked = 0;
   for (const std::unique_ptr<Block>& b : nlp.blocks) {
     const int n = static_cast<int>(b->vars.size()), m = static_cast<int>(b->rows.size());
@@ -165,21 +176,17 @@ TEST(HessianTape, JacobianEqualsFiniteDifferencesOnEveryFullModelBlock) {
 }
 
 // Every block of the gait NLPs with a nonlinear part, at a perturbed initial point with random
-// multipliers: the tape's columns against central differences of the AD gradient (their error is
-// ≈ 1e-10 relative: kHessianStep 1e-5). Small grids (DS 2 / SS 2 intervals) contain every block kind.
+// multipliers: the tape's columns against central differences of the tape's gradient (their error
+// is ≈ 1e-10 relative: kHessianStep 1e-5).
 template <CassieModelKind kKind>
 void check_every_block() {
   // Host-only code: building the NLP allocates.
   const test_support::ScopedAllowEigenHeap allow_heap;
-  gaits::opt::GaitSettings st = gaits::opt::default_gait_settings(kKind);
-  st.ds_intervals = 2;
-  st.ss_intervals = 2;
-  gaits::opt::GaitProblem<kKind> problem(st);
+  gaits::opt::GaitProblem<kKind> problem(small_grid_settings(kKind));
   const gaits::opt::BlockNlp& nlp = problem.nlp();
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> x = nlp.x0;
-  for (double& xi : x) xi += 0.02 * u(rng);
+  const std::vector<double> x = perturbed_start(nlp, rng);
   int checked = 0;
   for (const std::unique_ptr<Block>& b : nlp.blocks) {
     const int nl = b->n_nonlinear;

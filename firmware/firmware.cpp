@@ -207,10 +207,13 @@ void firmware_report() {
     hal::console_write(line.c_str());
   }
   const gaits::GaitLibrary& lib = gaits::kGaitLibrary;
-  if (lib.num_entries > 0) {
+  if (gaits::gait_library_is_valid(lib)) {
+    const gaits::GaitLibraryEntry& last = lib.entries[lib.num_vx * lib.num_vy - 1];
     line.clear();
-    line.text("gait library: ").uint(static_cast<uint32_t>(lib.num_entries)).text(" entries, v_x ")
-        .fixed(lib.entries[0].vx_mps, 2).text(" .. ").fixed(lib.entries[lib.num_entries - 1].vx_mps, 2).text(" m/s\n");
+    line.text("gait library: ").uint(static_cast<uint32_t>(lib.num_vx)).text(" x ")
+        .uint(static_cast<uint32_t>(lib.num_vy)).text(" entries, v_x ").fixed(lib.entries[0].vx_mps, 2).text(" .. ")
+        .fixed(last.vx_mps, 2).text(" m/s, v_y ").fixed(lib.entries[0].vy_mps, 2).text(" .. ")
+        .fixed(last.vy_mps, 2).text(" m/s\n");
     hal::console_write(line.c_str());
   }
 }

@@ -10,7 +10,8 @@ bin=build/host
 # 0.08 s) depending on rounding (the MUMPS ordering decides); seeded, it found 24.87 with every
 # ordering tried (docs/gaits.md).
 "$bin/gait-opt" --model full --seed-simple --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
-# The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both.
+# The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both. The
+# default grid (v_x 0 … 0.6, v_y ±0.1 m/s) is where every entry passes the checker (docs/gaits.md).
 "$bin/gait-library" --out gaits/gait_library_table.cpp \
   --stepping-table gaits/gait_table_stepping_simple.cpp kGaitSteppingSimple
 make --no-print-directory -s "$bin/gait-check"

@@ -12,6 +12,8 @@ GaitSettings default_gait_settings(CassieModelKind kind) {
     s.ds_intervals = 32;
     s.ss_intervals = 20;
     s.swing_spring_max_accel_radps2 = 5.0;
+  } else {
+    s.base_rate_weight = 0.1;  // GaitSettings::base_rate_weight: why the simple model's gaits need it
   }
   return s;
 }
@@ -38,6 +40,14 @@ std::string GaitSettings::hash() const {
   if (swing_spring_max_accel_radps2 != 0.0) {  // appended so older hashes stay valid
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " swing spring accel %.17g", swing_spring_max_accel_radps2);
+  }
+  if (base_rate_weight != 0.0) {  // appended so older hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " base rate weight %.17g", base_rate_weight);
+  }
+  if (vy_mps != 0.0) {  // appended so the one-step (v_y = 0) hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " vy %.17g", vy_mps);
   }
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {

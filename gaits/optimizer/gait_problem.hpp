@@ -24,8 +24,20 @@
 //      |M_yaw| ≤ kTorsionArm · f_z, f_z ≥ 0, lifting foot's f_z = 0 at the last DS node; swing
 //      sole clearance; joint, velocity and torque limits of the parameter table (variable bounds).
 //  Timing: T_ss = 0.4 s fixed, T_ds ∈ [0.03, 0.08] s free. Small torso motion: roll, pitch, yaw
-//  bounds. Swing leg: sole yaw bound, hip yaw bound. Stepping in place: x and the relabelled y
-//  periodic ⇒ zero average forward velocity over a step and zero lateral over two.
+//  bounds. Swing leg: sole yaw bound, hip yaw bound. Average velocity: each step's frame
+//  advances by (v_x T, v_y T) — the next step starts from P(x_end − [v_x T, v_y T, 0 …]), T = T_ds +
+//  T_ss, base x = 0 at every step's DS start (the gauge). Stepping in place: v_x = v_y = 0.
+//
+// Lateral speed needs two steps. P negates y, so a one-step orbit (the step is its own mirror
+// image) has zero average lateral velocity: its lateral displacement d is undone by the mirrored
+// next step's −d. At v_y ≠ 0 the left- and right-stance steps differ (the leading leg opens the
+// stance, the trailing one closes it), so the NLP holds two steps: A, left stance at +v_y, and B,
+// the right-stance step mirrored into left stance — which is step A of the command −v_y. Closure
+// A → P → B → P → A, each with its own frame advance (+v_y T_A, then −v_y T_B): over the two steps
+// the world displacement is d_A − d_B = v_y (T_A + T_B). Two gauge rows replace what the one-step
+// symmetry fixed: the world's lateral translation (y_A0 = y_B0, each step's pelvis starts at the
+// same lateral offset in its own frame) and its rotation (yaw_A0 + yaw_A,end = 0: the mean heading
+// is the command frame's x axis, so v_x and v_y stay body-forward and body-lateral).
 //  Objective: Σ_nodes ṗ_bᵀ ṗ_b (eq. opteqs) + w_u Σ_nodes uᵀu, w_u = 1e-4 (seed authors' weight;
 //  makes the over-actuated DS torques unique).
 #include <string>
@@ -39,6 +51,10 @@ namespace gaits::opt {
 // Named bounds and their sources.
 struct GaitSettings {
   double vx_mps = 0.0;              // commanded average forward velocity over the step (0: in place)
+  // Commanded average lateral velocity over two steps. 0: the one-step orbit closed through the
+  // mirroring relabelling (which makes it zero by construction). Otherwise the two-step orbit of
+  // GaitProblem (step A at +v_y, step B the mirrored right-stance step, i.e. step A of −v_y).
+  double vy_mps = 0.0;
   // DS 16 intervals (1.9–5 ms), measured with build/host/gait-check: with 4 the closed loop through
   // the baked Bézier pulled on the lifting foot with −31 N at T_ds, with 8 −1.9 N (simple model;
   // with the lift as the event f_z = 0 a ZMP excess of 0.04 N·m remained); with 16 the simple
@@ -92,6 +108,18 @@ struct GaitSettings {
   double output_tube = 2e-3;
   double output_rate_tube = 5e-2;
   double torque_weight = 1e-4;       // gait-design-facts: 1e-4 weighted torque²
+  // Weight of the pelvis angular rates (roll, pitch, yaw rates²) in the objective, next to the
+  // paper's 1 on ṗ_b² (0: the paper's objective). Nothing in the paper's objective resists pelvis
+  // roll, the SS zero dynamics: the simple model's optimum swung it bang-bang between its ±0.05 rad
+  // bounds at ~1.3 rad/s every step, which the trapezoidal rule at SS 10 resolves badly; in closed
+  // loop (build/host/gait-check) the roll then left the plan by 0.050–0.081 rad at the end of SS
+  // (tolerance 0.02) for v_x 0.2 and 0.4 with v_y ±0.1, and by 0.024–0.038 at v_x −0.4, 0.6, 0.8.
+  // With 0.1 (the simple model's default: default_gait_settings) the roll stays inside the bounds
+  // smoothly, every checked library gait left its plan by ≤ 0.0057 rad, and the solves got faster
+  // (simple v_x = 0 cold 36 instead of 47 iterations; the v_y = ±0.1 pairs 48–50 instead of
+  // 342–463). The full model's springs damp that motion already: its cold solve with 0.1 took 282
+  // iterations (55 s) instead of 143, so its default stays 0.
+  double base_rate_weight = 0.0;
   double max_base_speed_mps = 2.0;
   double max_base_rate_radps = 5.0;
   double max_passive_rate_radps = 30.0;
@@ -123,6 +151,16 @@ GaitSettings default_gait_settings(CassieModelKind kind);
 struct NodeVars {
   int x, xd, xdd, u, lambda;
   int num_lambda;
+};
+
+// Indices of one step's variables: a contiguous block [first_var, first_var + num_vars) of the NLP
+// vector, laid out as per node (x, ẋ, ẍ, u, λ), DS nodes then SS nodes; then α_ds, α_ss, T_ds, T_ss
+// and the impact impulse.
+struct StepVars {
+  std::vector<NodeVars> ds_nodes, ss_nodes;
+  int alpha_ds = 0, alpha_ss = 0, t_ds = 0, t_ss = 0, impulse = 0;
+  int first_var = 0, num_vars = 0;
+  double vy_mps = 0.0;  // this step's own lateral command (step B of a pair: −GaitSettings::vy_mps)
 };
 
 // The solved gait in plain arrays (what the table writer and the checker need).
@@ -159,13 +197,15 @@ class GaitProblem {
   const GaitSettings& settings() const { return settings_; }
   BlockNlp& nlp() { return nlp_; }
   const GM& model() const { return gm_; }
-  std::vector<NodeVars> ds_nodes, ss_nodes;
-  int alpha_ds = 0, alpha_ss = 0, t_ds = 0, t_ss = 0, impulse = 0;
+  // One step (v_y = 0) or two (A, then B: the two-step orbit of a lateral command).
+  std::vector<StepVars> steps;
 
-  // Fills the double-valued parts of a GaitSolution from an NLP vector.
-  void extract(const std::vector<double>& z, GaitSolution& out) const;
-  // Sets the initial guess from a previous solution of the same model (warm start).
-  void warm_start(const GaitSolution& s);
+  // Fills the double-valued parts of step `step`'s GaitSolution from an NLP vector; its z is that
+  // step's block of variables (what warms a one-step problem or either step of a pair).
+  void extract(const std::vector<double>& z, GaitSolution& out, int step = 0) const;
+  // Sets step `step`'s initial guess from a previous solution (of this model and grid, or of the
+  // simple model on the same grid when this is the full model).
+  void warm_start(const GaitSolution& s, int step = 0);
 
  private:
   void build();

@@ -4,6 +4,7 @@
 // parallel (both models' AD blocks, with their Hessian tapes, in one file were the longest compile
 // of `make test`: its sanitized object finished 2 min 20 s after every other).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -175,6 +176,7 @@ void GaitProblem<kKind>::build() {
       n.x_hi[v.xd + i] = xd_max[i];
     }
     for (int i = 0; i < 3; ++i) n.objective_weight[v.xd + i] = 2.0;
+    for (int i = 3; i < 6; ++i) n.objective_weight[v.xd + i] = 2.0 * st.base_rate_weight;
     for (int m = 0; m < nm; ++m) {
       n.x_lo[v.u + m] = -u_max[m];
       n.x_hi[v.u + m] = u_max[m];
@@ -182,64 +184,6 @@ void GaitProblem<kKind>::build() {
     }
     return v;
   };
-  ds_nodes.clear();
-  ss_nodes.clear();
-  for (int k = 0; k <= st.ds_intervals; ++k) {
-    NodeVars v = add_node(nc_ds);
-    n.x_lo[v.lambda + 2] = n.x_lo[v.lambda + 7] = 0.0;
-    n.x0[v.lambda + 2] = n.x0[v.lambda + 7] = 0.5 * weight_N;
-    ds_nodes.push_back(v);
-  }
-  for (int k = 0; k <= st.ss_intervals; ++k) {
-    NodeVars v = add_node(nc_ss);
-    n.x_lo[v.lambda + 2] = 0.0;
-    // Stance (left) toe unpowered in SS (gait-design-facts: seed authors' bound): the flat foot
-    // takes the ankle moment, and 9 motors for 9 outputs make the output controller square.
-    n.x_lo[v.u + kStanceToeMotor] = n.x_hi[v.u + kStanceToeMotor] = 0.0;
-    n.x0[v.lambda + 2] = weight_N;
-    if (st.swing_spring_max_accel_radps2 > 0.0) {
-      for (int j = 0; j < GM::kJointsPerLeg; ++j) {
-        const int joint = full_joint<kKind>(j);
-        if (joint != cassie::kShin && joint != cassie::kHeelSpring) continue;
-        const int i = GM::leg_index(1, j);
-        n.x_lo[v.xdd + i] = -st.swing_spring_max_accel_radps2;
-        n.x_hi[v.xdd + i] = st.swing_spring_max_accel_radps2;
-      }
-    }
-    ss_nodes.push_back(v);
-  }
-  for (const NodeVars& v : ds_nodes) {
-    static_guess<kKind, CassieDomain::kDoubleSupport>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                      &n.x0[static_cast<size_t>(v.lambda)]);
-  }
-  for (const NodeVars& v : ss_nodes) {
-    static_guess<kKind, CassieDomain::kSingleSupportLeft>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                          &n.x0[static_cast<size_t>(v.lambda)]);
-  }
-  n.x_lo[ds_nodes[0].x + 0] = n.x_hi[ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
-  n.x_lo[ds_nodes.back().lambda + 7] = n.x_hi[ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0
-  n.x0[ds_nodes.back().lambda + 7] = 0.0;
-  n.x0[ds_nodes.back().lambda + 2] = weight_N;
-
-  alpha_ds = n.add_vars(kDsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
-  alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
-  t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s, 0.5 * (st.ds_duration_lo_s + st.ds_duration_hi_s));
-  t_ss = n.add_vars(1, st.ss_duration_s, st.ss_duration_s, st.ss_duration_s);
-  impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0, 1.0 / kImpulseScale);
-  n.x_lo[impulse + 2] = n.x_lo[impulse + 7] = 0.0;
-
-  // Constant Bézier guesses: the outputs at the standing pose.
-  {
-    std::vector<double> zero(nv, 0.0);
-    double y[kSsOutputs], yd[kSsOutputs], ydd[kSsOutputs];
-    gait_outputs<double, kKind, false>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
-    for (int o = 0; o < kDsOutputs; ++o)
-      for (int c = 0; c < kBezierCoefficients; ++c) n.x0[alpha_ds + o * kBezierCoefficients + c] = y[o];
-    gait_outputs<double, kKind, true>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
-    for (int o = 0; o < kSsOutputs; ++o)
-      for (int c = 0; c < kBezierCoefficients; ++c) n.x0[alpha_ss + o * kBezierCoefficients + c] = y[o];
-  }
-
   // −B u rows of the equations of motion.
   auto actuation = [&](const NodeVars& v, int dyn_row) {
     std::vector<double> a(static_cast<size_t>(nv * nm), 0.0);
@@ -318,108 +262,192 @@ void GaitProblem<kKind>::build() {
     output_tube(v, output_start, n_out, alpha, t_var, static_cast<double>(k) / intervals, dom + " tube " + k_label);
   };
 
-  // Double support.
-  for (int k = 0; k <= st.ds_intervals; ++k) {
-    const NodeVars& v = ds_nodes[k];
-    const double s = static_cast<double>(k) / st.ds_intervals;
-    const std::string k_label = "k" + std::to_string(k);
-    node_rows(v, DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
-              OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd}, nc_ds, kDsOutputs, alpha_ds, t_ds, s, "ds",
-              k_label);
-    friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
-    n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
-    if (k == 0) {
-      const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
-      n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
-      n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
-      n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
-                     range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
+  // One step's variables and every row but its closure (impact, relabelling), in that order:
+  // variables first, so that a step's variables are one contiguous block (StepVars).
+  auto build_step = [&](StepVars& S) {
+    S.first_var = n.num_vars;
+    for (int k = 0; k <= st.ds_intervals; ++k) {
+      NodeVars v = add_node(nc_ds);
+      n.x_lo[v.lambda + 2] = n.x_lo[v.lambda + 7] = 0.0;
+      n.x0[v.lambda + 2] = n.x0[v.lambda + 7] = 0.5 * weight_N;
+      S.ds_nodes.push_back(v);
     }
-    node_links(ds_nodes, k, st.ds_intervals, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, alpha_ds, t_ds, "ds",
-               k_label);
-  }
-  // Lift: identity map, DS end = SS start.
-  for (int part = 0; part < 2; ++part) {
-    const int r = n.add_rows(nv, 0.0, 0.0, "lift");
-    std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
-    for (int i = 0; i < nv; ++i) {
-      a[static_cast<size_t>(i * 2 * nv + i)] = -1.0;
-      a[static_cast<size_t>(i * 2 * nv + nv + i)] = 1.0;
+    for (int k = 0; k <= st.ss_intervals; ++k) {
+      NodeVars v = add_node(nc_ss);
+      n.x_lo[v.lambda + 2] = 0.0;
+      // Stance (left) toe unpowered in SS (gait-design-facts: seed authors' bound): the flat foot
+      // takes the ankle moment, and 9 motors for 9 outputs make the output controller square.
+      n.x_lo[v.u + kStanceToeMotor] = n.x_hi[v.u + kStanceToeMotor] = 0.0;
+      n.x0[v.lambda + 2] = weight_N;
+      if (st.swing_spring_max_accel_radps2 > 0.0) {
+        for (int j = 0; j < GM::kJointsPerLeg; ++j) {
+          const int joint = full_joint<kKind>(j);
+          if (joint != cassie::kShin && joint != cassie::kHeelSpring) continue;
+          const int i = GM::leg_index(1, j);
+          n.x_lo[v.xdd + i] = -st.swing_spring_max_accel_radps2;
+          n.x_hi[v.xdd + i] = st.swing_spring_max_accel_radps2;
+        }
+      }
+      S.ss_nodes.push_back(v);
     }
-    const int from = part == 0 ? ds_nodes.back().x : ds_nodes.back().xd;
-    const int to = part == 0 ? ss_nodes.front().x : ss_nodes.front().xd;
-    n.add_block(std::make_unique<LinearBlock>(cat({range(from, nv), range(to, nv)}), range(r, nv), std::move(a)));
-  }
-  // Single support (left stance).
-  for (int k = 0; k <= st.ss_intervals; ++k) {
-    const NodeVars& v = ss_nodes[k];
-    const double s = static_cast<double>(k) / st.ss_intervals;
-    const std::string k_label = "k" + std::to_string(k);
-    node_rows(v, DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
-              OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd}, nc_ss, kSsOutputs, alpha_ss, t_ss, s, "ss",
-              k_label);
-    const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing " + k_label);
-    n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
-    n.g_hi[sw + 1] = st.swing_yaw_max_rad;
-    n.g_lo[sw + 2] = -std::sin(st.swing_pitch_max_rad);
-    n.g_hi[sw + 2] = std::sin(st.swing_pitch_max_rad);
-    const int N = st.ss_intervals;
-    if (2 * k == N) n.g_lo[sw] = st.min_clearance_mid_m;
-    // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
-    // not a node, and an exact test would silently drop the bound; found by gait-check).
-    if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
-    n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
-    node_links(ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, alpha_ss, t_ss, "ss",
-               k_label);
-  }
-  // Impact and relabelling back to the first DS node.
-  {
-    const NodeVars& e = ss_nodes.back();
-    const NodeVars& b = ds_nodes.front();
-    const int r = n.add_rows(nv, 0.0, 0.0, "impact", 1.0 / kImpulseScale);
+    for (const NodeVars& v : S.ds_nodes) {
+      static_guess<kKind, CassieDomain::kDoubleSupport>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
+                                                        &n.x0[static_cast<size_t>(v.lambda)]);
+    }
+    for (const NodeVars& v : S.ss_nodes) {
+      static_guess<kKind, CassieDomain::kSingleSupportLeft>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
+                                                            &n.x0[static_cast<size_t>(v.lambda)]);
+    }
+    n.x_lo[S.ds_nodes[0].x + 0] = n.x_hi[S.ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
+    n.x_lo[S.ds_nodes.back().lambda + 7] = n.x_hi[S.ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0
+    n.x0[S.ds_nodes.back().lambda + 7] = 0.0;
+    n.x0[S.ds_nodes.back().lambda + 2] = weight_N;
+
+    S.alpha_ds = n.add_vars(kDsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
+    S.alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
+    S.t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s, 0.5 * (st.ds_duration_lo_s + st.ds_duration_hi_s));
+    S.t_ss = n.add_vars(1, st.ss_duration_s, st.ss_duration_s, st.ss_duration_s);
+    S.impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0, 1.0 / kImpulseScale);
+    n.x_lo[S.impulse + 2] = n.x_lo[S.impulse + 7] = 0.0;
+
+    // Constant Bézier guesses: the outputs at the standing pose.
+    {
+      std::vector<double> zero(nv, 0.0);
+      double y[kSsOutputs], yd[kSsOutputs], ydd[kSsOutputs];
+      gait_outputs<double, kKind, false>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
+      for (int o = 0; o < kDsOutputs; ++o)
+        for (int c = 0; c < kBezierCoefficients; ++c) n.x0[S.alpha_ds + o * kBezierCoefficients + c] = y[o];
+      gait_outputs<double, kKind, true>(gm_, x_stand.data(), zero.data(), zero.data(), y, yd, ydd);
+      for (int o = 0; o < kSsOutputs; ++o)
+        for (int c = 0; c < kBezierCoefficients; ++c) n.x0[S.alpha_ss + o * kBezierCoefficients + c] = y[o];
+    }
+
+    S.num_vars = n.num_vars - S.first_var;
+    // Double support.
+    for (int k = 0; k <= st.ds_intervals; ++k) {
+      const NodeVars& v = S.ds_nodes[k];
+      const double s = static_cast<double>(k) / st.ds_intervals;
+      const std::string k_label = "k" + std::to_string(k);
+      node_rows(v, DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
+                OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd}, nc_ds, kDsOutputs, S.alpha_ds, S.t_ds, s, "ds",
+                k_label);
+      friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
+      n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
+      if (k == 0) {
+        const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
+        n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
+        n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
+        n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
+                       range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
+      }
+      node_links(S.ds_nodes, k, st.ds_intervals, OutputStartFunctor<kKind, false>{&gm_}, kDsOutputs, S.alpha_ds, S.t_ds, "ds",
+                 k_label);
+    }
+    // Lift: identity map, DS end = SS start.
+    for (int part = 0; part < 2; ++part) {
+      const int r = n.add_rows(nv, 0.0, 0.0, "lift");
+      std::vector<double> a(static_cast<size_t>(nv * 2 * nv), 0.0);
+      for (int i = 0; i < nv; ++i) {
+        a[static_cast<size_t>(i * 2 * nv + i)] = -1.0;
+        a[static_cast<size_t>(i * 2 * nv + nv + i)] = 1.0;
+      }
+      const int from = part == 0 ? S.ds_nodes.back().x : S.ds_nodes.back().xd;
+      const int to = part == 0 ? S.ss_nodes.front().x : S.ss_nodes.front().xd;
+      n.add_block(std::make_unique<LinearBlock>(cat({range(from, nv), range(to, nv)}), range(r, nv), std::move(a)));
+    }
+    // Single support (left stance).
+    for (int k = 0; k <= st.ss_intervals; ++k) {
+      const NodeVars& v = S.ss_nodes[k];
+      const double s = static_cast<double>(k) / st.ss_intervals;
+      const std::string k_label = "k" + std::to_string(k);
+      node_rows(v, DynamicsFunctor<kKind, CassieDomain::kSingleSupportLeft>{&gm_},
+                OutputDynamicsFunctor<kKind, true>{&gm_, st.kp, st.kd}, nc_ss, kSsOutputs, S.alpha_ss, S.t_ss, s, "ss",
+                k_label);
+      const int sw = n.add_rows(3, 0.0, st.max_swing_height_m - st.swing_height_node_margin_m, "swing " + k_label);
+      n.g_lo[sw + 1] = -st.swing_yaw_max_rad;
+      n.g_hi[sw + 1] = st.swing_yaw_max_rad;
+      n.g_lo[sw + 2] = -std::sin(st.swing_pitch_max_rad);
+      n.g_hi[sw + 2] = std::sin(st.swing_pitch_max_rad);
+      const int N = st.ss_intervals;
+      if (2 * k == N) n.g_lo[sw] = st.min_clearance_mid_m;
+      // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
+      // not a node, and an exact test would silently drop the bound; found by gait-check).
+      if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
+      n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
+      node_links(S.ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, S.alpha_ss, S.t_ss, "ss",
+                 k_label);
+    }
+  };
+  // The closure of step e into step b (b = e for the one-step orbit): the impact of e's right sole,
+  // then the relabelling with e's frame advance, x_b0 = P (x_e,end − [v_x T_e, v_y,e T_e, 0 …]):
+  // base x advances v_x T_e (the gauge x_b0 = 0 stays), base y advances e's own lateral command
+  // (P negates it: b0_y = −e_end,y + v_y,e T_e); v_x = v_y = 0 steps in place.
+  auto close_step = [&](const StepVars& E, const StepVars& B, const std::string& label) {
+    const NodeVars& e = E.ss_nodes.back();
+    const NodeVars& b = B.ds_nodes.front();
+    const int r = n.add_rows(nv, 0.0, 0.0, "impact" + label, 1.0 / kImpulseScale);
     n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
-                   cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(impulse, nc_ds)}), range(r, nv), nv));
-    // x_ds0 = P x_ss_end, except base x: x_ds0 = x_ss_end − v_x (T_ds + T_ss), so the pelvis
-    // advances v_x (T_ds + T_ss) per step (the gauge x_ds0 = 0 stays); v_x = 0 steps in place.
-    // Lateral: P negates y, so the average lateral velocity over two (mirrored) steps is zero.
+                   cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(E.impulse, nc_ds)}), range(r, nv),
+                   nv));
     const Relabel<kKind> P;
-    const int rr = n.add_rows(nv, 0.0, 0.0, "relabel");
+    const int rr = n.add_rows(nv, 0.0, 0.0, "relabel" + label);
     std::vector<double> a(static_cast<size_t>(nv * (2 * nv + 2)), 0.0);
     const int cols = 2 * nv + 2;
     for (int i = 0; i < nv; ++i) {
       a[static_cast<size_t>(i * cols + i)] = 1.0;
       a[static_cast<size_t>(i * cols + nv + P.source[i])] = -P.sign[i];
     }
-    a[static_cast<size_t>(2 * nv)] = st.vx_mps;
+    a[static_cast<size_t>(2 * nv)] = st.vx_mps;  // row 0 (base x), columns T_ds, T_ss of e
     a[static_cast<size_t>(2 * nv + 1)] = st.vx_mps;
-    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {t_ds, t_ss}}), range(rr, nv),
+    a[static_cast<size_t>(cols + 2 * nv)] = -E.vy_mps;  // row 1 (base y); zero (no entry) at v_y = 0
+    a[static_cast<size_t>(cols + 2 * nv + 1)] = -E.vy_mps;
+    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {E.t_ds, E.t_ss}}), range(rr, nv),
                                               std::move(a)));
+  };
+
+  steps.assign(st.vy_mps != 0.0 ? 2 : 1, StepVars{});
+  for (size_t i = 0; i < steps.size(); ++i) {
+    steps[i].vy_mps = i == 0 ? st.vy_mps : -st.vy_mps;
+    build_step(steps[i]);
+  }
+  if (steps.size() == 1) {
+    close_step(steps[0], steps[0], "");
+  } else {
+    close_step(steps[0], steps[1], " A->B");
+    close_step(steps[1], steps[0], " B->A");
+    // The pair's lateral gauge (header comment): y_A0 − y_B0 = 0.
+    const int g = n.add_rows(1, 0.0, 0.0, "pair gauge");
+    n.add_block(std::make_unique<LinearBlock>(
+        std::vector<int>{steps[0].ds_nodes.front().x + 1, steps[1].ds_nodes.front().x + 1}, std::vector<int>{g},
+        std::vector<double>{1.0, -1.0}));
   }
   n.finalize();
 }
 
 template <CassieModelKind kKind>
-void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out) const {
+void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out, int step) const {
   constexpr int nv = kNv;
+  const StepVars& S = steps[static_cast<size_t>(step)];
   out.model = kKind == CassieModelKind::kFull ? "full" : "simple";
   out.settings = settings_;
+  out.settings.vy_mps = S.vy_mps;  // step B is step A of the command −v_y
   out.vx_mps = settings_.vx_mps;
-  out.vy_mps = 0.0;
+  out.vy_mps = S.vy_mps;
   out.nv = nv;
-  out.ds_nodes = static_cast<int>(ds_nodes.size());
-  out.ss_nodes = static_cast<int>(ss_nodes.size());
-  out.ds_duration_s = z[static_cast<size_t>(t_ds)];
-  out.ss_duration_s = z[static_cast<size_t>(t_ss)];
-  out.alpha_ds.assign(z.begin() + alpha_ds, z.begin() + alpha_ds + kDsOutputs * kBezierCoefficients);
-  out.alpha_ss.assign(z.begin() + alpha_ss, z.begin() + alpha_ss + kSsOutputs * kBezierCoefficients);
-  out.impact_impulse.assign(z.begin() + impulse, z.begin() + impulse + 12);
+  out.ds_nodes = static_cast<int>(S.ds_nodes.size());
+  out.ss_nodes = static_cast<int>(S.ss_nodes.size());
+  out.ds_duration_s = z[static_cast<size_t>(S.t_ds)];
+  out.ss_duration_s = z[static_cast<size_t>(S.t_ss)];
+  out.alpha_ds.assign(z.begin() + S.alpha_ds, z.begin() + S.alpha_ds + kDsOutputs * kBezierCoefficients);
+  out.alpha_ss.assign(z.begin() + S.alpha_ss, z.begin() + S.alpha_ss + kSsOutputs * kBezierCoefficients);
+  out.impact_impulse.assign(z.begin() + S.impulse, z.begin() + S.impulse + 12);
   out.x.clear();
   out.xd.clear();
   out.u.clear();
   out.grf.clear();
   out.com.clear();
   out.springs.clear();
-  out.z = z;
+  out.z.assign(z.begin() + S.first_var, z.begin() + S.first_var + S.num_vars);
   auto node = [&](const NodeVars& v, bool ds) {
     for (int i = 0; i < nv; ++i) out.x.push_back(z[static_cast<size_t>(v.x + i)]);
     for (int i = 0; i < nv; ++i) out.xd.push_back(z[static_cast<size_t>(v.xd + i)]);
@@ -449,27 +477,28 @@ void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out
       }
     }
   };
-  for (const NodeVars& v : ds_nodes) node(v, true);
-  for (const NodeVars& v : ss_nodes) node(v, false);
+  for (const NodeVars& v : S.ds_nodes) node(v, true);
+  for (const NodeVars& v : S.ss_nodes) node(v, false);
 }
 
-// Same model and size: the solution's NLP vector as is. A simple-model solution seeding the full
+// Same model and size: the solution's step variables as they are. A simple-model solution seeding the full
 // model: both NLPs lay out their variables in the same order (per node x, ẋ, ẍ, u, λ; then α_ds,
 // α_ss, T_ds, T_ss, impulse) and their domains have the same constraint rows, so everything maps one
 // to one except the coordinates, where the simple model's joints go to their full-model joints
 // (cassie::kSimpleToFull) and the springs (shin, heel) start undeflected. The loop multipliers mean
 // different rods (Γ_s vs Γ_f) but have the same size and sign.
 template <CassieModelKind kKind>
-void GaitProblem<kKind>::warm_start(const GaitSolution& s) {
-  if (s.z.size() == nlp_.x0.size() && s.nv == kNv) {
-    nlp_.x0 = s.z;
+void GaitProblem<kKind>::warm_start(const GaitSolution& s, int step) {
+  const StepVars& S = steps[static_cast<size_t>(step)];
+  if (s.z.size() == static_cast<size_t>(S.num_vars) && s.nv == kNv) {
+    std::copy(s.z.begin(), s.z.end(), nlp_.x0.begin() + S.first_var);
     return;
   }
   if constexpr (kKind == CassieModelKind::kFull) {
     constexpr int nvs = CassieModelTraits<CassieModelKind::kSimple>::kNv;
     constexpr int js = CassieModelTraits<CassieModelKind::kSimple>::kJointsPerLeg;
-    if (s.model != "simple" || s.nv != nvs || s.ds_nodes != static_cast<int>(ds_nodes.size()) ||
-        s.ss_nodes != static_cast<int>(ss_nodes.size())) {
+    if (s.model != "simple" || s.nv != nvs || s.ds_nodes != static_cast<int>(S.ds_nodes.size()) ||
+        s.ss_nodes != static_cast<int>(S.ss_nodes.size())) {
       return;
     }
     size_t src = 0;
@@ -490,11 +519,11 @@ void GaitProblem<kKind>::warm_start(const GaitSolution& s) {
         nlp_.x0[static_cast<size_t>(v.u + i)] = s.z[src++];
       }
     };
-    for (const NodeVars& v : ds_nodes) node(v);
-    for (const NodeVars& v : ss_nodes) node(v);
-    for (size_t i = static_cast<size_t>(alpha_ds); i < nlp_.x0.size(); ++i) nlp_.x0[i] = s.z[src++];
+    for (const NodeVars& v : S.ds_nodes) node(v);
+    for (const NodeVars& v : S.ss_nodes) node(v);
+    const size_t end = static_cast<size_t>(S.first_var + S.num_vars);
+    for (size_t i = static_cast<size_t>(S.alpha_ds); i < end; ++i) nlp_.x0[i] = s.z[src++];
   }
 }
-
 
 }  // namespace gaits::opt

@@ -1,12 +1,32 @@
 #pragma once
 // One call: build the NLP of a model, solve it with IPOPT, extract the gait (host-only).
+#include <vector>
+
 #include "gaits/optimizer/gait_problem.hpp"
 #include "gaits/optimizer/ipopt_solver.hpp"
 
 namespace gaits::opt {
 
-// Solves the stepping-in-place gait of `kind` from a cold start (or from `warm` if given and of
-// the same size). The solution carries the solver statistics and the settings hash.
+// Solves the gait of `kind` at settings.vx_mps, settings.vy_mps from a cold start, or warm from
+// `warm` (per step; null entries stay cold). Returns one solution per step of the orbit
+// (GaitProblem): one at v_y = 0; two otherwise, step A (left stance at +v_y) and step B (the
+// mirrored right-stance step, i.e. the left-stance step of −v_y). Every solution carries the
+// solve's statistics and its own settings hash; its cost is its step's share of the objective
+// (which is separable over the variables, so the shares add up to the solve's objective).
+//
+// Newton finish (two-step orbits, Gauss-Newton Hessian): the Gauss-Newton step drops the
+// constraints' curvature, so it converges linearly, and on the two-step orbit it stalls next to
+// the optimum (measured, simple model at v_y = 0.1 cold: the objective 25.38306 by iteration 80,
+// the dual infeasibility then stuck near 0.1 until restoration failed at iteration 781). So the
+// pair's solve stops at IPOPT's acceptable level (10 iterates feasible to constr_viol_tol with a
+// relative objective change ≤ 1e-8) and finishes with the exact Hessian from that primal-dual
+// point (warm_start_init_point): Newton's local convergence certifies the optimum. The
+// Gauss-Newton stage stops after at most 400 iterations either way.
+std::vector<GaitSolution> solve_gait_steps(CassieModelKind kind, const GaitSettings& settings,
+                                           const SolverOptions& options,
+                                           const std::vector<const GaitSolution*>& warm = {});
+
+// The one-step gait (settings.vy_mps must be 0), from a cold start or from `warm`.
 GaitSolution solve_gait(CassieModelKind kind, const GaitSettings& settings, const SolverOptions& options,
                         const GaitSolution* warm = nullptr);
 

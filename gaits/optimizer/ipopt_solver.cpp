@@ -17,8 +17,8 @@ namespace {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(BlockNlp& nlp, SolveResult& result, bool gauss_newton)
-      : nlp_(nlp), result_(result), gauss_newton_(gauss_newton) {
+  Adapter(BlockNlp& nlp, SolveResult& result, bool gauss_newton, const SolveResult* warm)
+      : nlp_(nlp), result_(result), gauss_newton_(gauss_newton), warm_(warm) {
     for (int i = 0; i < nlp_.num_vars && gauss_newton_; ++i) {
       if (nlp_.objective_weight[static_cast<size_t>(i)] > 0.0) objective_diagonal_.push_back(i);
     }
@@ -41,8 +41,16 @@ class Adapter : public Ipopt::TNLP {
     std::copy(nlp_.g_hi.begin(), nlp_.g_hi.begin() + m, g_u);
     return true;
   }
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
-                          Ipopt::Index, bool, Ipopt::Number*) override {
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_l,
+                          Ipopt::Number* z_u, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override {
+    if (init_z || init_lambda) {  // asked for by warm_start_init_point only, i.e. with warm_ set
+      if (warm_ == nullptr) return false;
+      if (init_z) {
+        std::copy(warm_->bound_lo_mult.begin(), warm_->bound_lo_mult.begin() + n, z_l);
+        std::copy(warm_->bound_hi_mult.begin(), warm_->bound_hi_mult.begin() + n, z_u);
+      }
+      if (init_lambda) std::copy(warm_->row_mult.begin(), warm_->row_mult.begin() + m, lambda);
+    }
     if (init_x) {
       for (Ipopt::Index i = 0; i < n; ++i) {
         x[i] = std::min(std::max(nlp_.x0[static_cast<size_t>(i)], nlp_.x_lo[static_cast<size_t>(i)]),
@@ -113,10 +121,13 @@ class Adapter : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
-                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_l,
+                         const Ipopt::Number* z_u, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.z.assign(x, x + n);
+    result_.bound_lo_mult.assign(z_l, z_l + n);
+    result_.bound_hi_mult.assign(z_u, z_u + n);
+    result_.row_mult.assign(lambda, lambda + m);
     result_.objective = obj_value;
     result_.optimal = status == Ipopt::SUCCESS;
     switch (status) {
@@ -133,6 +144,7 @@ class Adapter : public Ipopt::TNLP {
   BlockNlp& nlp_;
   SolveResult& result_;
   bool gauss_newton_;
+  const SolveResult* warm_;
   std::vector<int> objective_diagonal_;  // kGaussNewton: the variables with w > 0
 };
 
@@ -201,7 +213,7 @@ void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int cou
   }
 }
 
-SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
+SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveResult* warm) {
   SolveResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& opt = *app->Options();
@@ -223,6 +235,25 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   // rows hold to the tolerance, bounds to 1e-8 relative (max_violation measures exactly this).
   opt.SetStringValue("honor_original_bounds", "no");
   if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
+  if (o.acceptable_tol > 0.0) {
+    opt.SetNumericValue("acceptable_tol", o.acceptable_tol);
+    opt.SetNumericValue("acceptable_constr_viol_tol", o.constr_viol_tol);
+    opt.SetNumericValue("acceptable_obj_change_tol", o.acceptable_obj_change_tol);
+    opt.SetIntegerValue("acceptable_iter", o.acceptable_iter);
+  }
+  const bool warm_ok = warm != nullptr && warm->bound_lo_mult.size() == static_cast<size_t>(nlp.num_vars) &&
+                       warm->row_mult.size() == static_cast<size_t>(nlp.num_rows);
+  if (warm_ok) {
+    // Start at the given primal-dual point, barely pushed off the bounds, with a barrier small
+    // enough not to pull it back to the centre: the iterate is nearly optimal already.
+    opt.SetStringValue("warm_start_init_point", "yes");
+    opt.SetNumericValue("mu_init", 1e-9);
+    opt.SetNumericValue("warm_start_bound_push", 1e-9);
+    opt.SetNumericValue("warm_start_bound_frac", 1e-9);
+    opt.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    opt.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+    opt.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  }
   if (o.derivative_test) {
     opt.SetStringValue("derivative_test", o.hessian == HessianModel::kExact ? "second-order" : "first-order");
     opt.SetNumericValue("derivative_test_tol", o.derivative_test_tol);
@@ -240,7 +271,8 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o) {
   }
   nlp.eval_seconds = 0.0;
   nlp.eval_calls = 0;
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, result, o.hessian == HessianModel::kGaussNewton);
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp =
+      new Adapter(nlp, result, o.hessian == HessianModel::kGaussNewton, warm_ok ? warm : nullptr);
   // Deterministic ordering: SCOTCH 7 orders with threads by default, and their interleaving
   // changes the ordering, hence the factors' rounding, run to run (the full model's iterate after
   // one iteration differed in every run). One thread makes it bit-identical and is no slower on

@@ -42,10 +42,19 @@ struct SolverOptions {
   double derivative_test_tol = 1e-4;
   std::string output_file;  // optional IPOPT log
   bool rank_report = false;  // after the solve: rank of the active constraints (active_rank.hpp)
+  // IPOPT's acceptable-level stop (0: IPOPT's defaults): after `acceptable_iter` consecutive iterates with the
+  // constraint violation ≤ constr_viol_tol, the scaled NLP error ≤ acceptable_tol and the relative
+  // objective change ≤ acceptable_obj_change_tol, stop with Solved_To_Acceptable_Level. What the
+  // Gauss-Newton stage of a polished solve (gait_solve.hpp) ends with when it stalls.
+  double acceptable_tol = 0.0;
+  double acceptable_obj_change_tol = 1e20;
+  int acceptable_iter = 15;
 };
 
 struct SolveResult {
   std::vector<double> z;
+  // IPOPT's final multipliers: of the lower and upper variable bounds and of the rows (a warm start).
+  std::vector<double> bound_lo_mult, bound_hi_mult, row_mult;
   std::string status;
   bool optimal = false;
   int iterations = 0;
@@ -57,7 +66,10 @@ struct SolveResult {
   int derivative_test_errors = -1;  // from IPOPT's output when derivative_test is on
 };
 
-SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& options);
+// Solves from nlp.x0; with `warm` (a previous result at or near nlp.x0 with its multipliers) IPOPT
+// starts from that primal-dual point (warm_start_init_point) with a small barrier, for a Newton
+// finish of an iterate that is nearly optimal already.
+SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& options, const SolveResult* warm = nullptr);
 
 // Max violation at z: of the row bounds (absolute, in the row's unit) and of the variable bounds
 // relative to max(1, |bound|) (IPOPT's own bound relaxation is relative).

@@ -34,7 +34,14 @@ int main(int argc, char** argv) {
   }
   std::vector<bool> passed;
   for (const gaits::GaitTable* t : tables) {
-    const host_sim::GaitCheckReport report = host_sim::check_gait(*t, config);
+    // A lateral gait's impact leads into the other step of its two-step orbit.
+    const gaits::GaitTable* next = host_sim::next_step_plan(gaits::kGaitLibraryPlans, *t);
+    if (next == nullptr) {
+      std::printf("gait check %s: FAIL (no library plan at the mirrored lateral speed)\n\n", t->name);
+      passed.push_back(false);
+      continue;
+    }
+    const host_sim::GaitCheckReport report = host_sim::check_gait(*t, config, next);
     host_sim::print_gait_check_report(report, stdout);
     std::printf("\n");
     passed.push_back(report.pass);

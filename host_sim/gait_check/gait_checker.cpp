@@ -8,8 +8,10 @@
 namespace host_sim {
 
 // One instantiation of the checker per model, each in a file of its own (gait_checker_impl.hpp).
-GaitCheckReport check_full_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config);
-GaitCheckReport check_simple_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config);
+GaitCheckReport check_full_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config,
+                                      const gaits::GaitTable* next);
+GaitCheckReport check_simple_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config,
+                                        const gaits::GaitTable* next);
 
 const char* to_string(GaitCheckStatus status) {
   switch (status) {
@@ -64,18 +66,27 @@ void relabel_coordinates(const double* in, double* out, int nv) {
 }
 
 
-GaitCheckReport check_gait(const gaits::GaitTable& table, const GaitCheckConfig& config) {
+GaitCheckReport check_gait(const gaits::GaitTable& table, const GaitCheckConfig& config, const gaits::GaitTable* next) {
   GaitCheckReport report;
   if (table.model == gaits::GaitModel::kFull) {
-    report = check_full_model_gait(table, config);
+    report = check_full_model_gait(table, config, next);
   } else if (table.model == gaits::GaitModel::kSimple) {
-    report = check_simple_model_gait(table, config);
+    report = check_simple_model_gait(table, config, next);
   } else {
     report.status = GaitCheckStatus::kBadTable;
   }
   report.pass = report.status == GaitCheckStatus::kOk && !report.items.empty();
   for (const GaitCheckItem& it : report.items) report.pass = report.pass && it.pass();
   return report;
+}
+
+const gaits::GaitTable* next_step_plan(const gaits::GaitLibraryPlans& plans, const gaits::GaitTable& table) {
+  if (table.vy_mps == 0.0) return &table;
+  for (int i = 0; i < plans.num_tables; ++i) {
+    const gaits::GaitTable* t = plans.tables[i];
+    if (t->model == table.model && t->vx_mps == table.vx_mps && t->vy_mps == -table.vy_mps) return t;
+  }
+  return nullptr;
 }
 
 void print_gait_check_report(const GaitCheckReport& report, std::FILE* out) {

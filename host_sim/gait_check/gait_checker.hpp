@@ -10,7 +10,8 @@
 // with t_lift = T_ds unless the right sole's normal force reaches zero earlier: the lift is the
 // state-dependent event f_z = 0 (paper Sec. II-B), so the foot is never pulled on the ground;
 // how early it lifts is itself checked. SS outputs run on their own clock from t_lift.
-//   right-foot impact (perfectly inelastic, into DS), left/right relabelling → compared with node 0.
+//   right-foot impact (perfectly inelastic, into DS), left/right relabelling → compared with node 0
+//   (of the next step's table for a two-step lateral orbit, check_gait's `next`).
 // At each instant the controller solves for (v̇, u, λ) from
 //   D(q) v̇ + h(q, v) − F_s(q, v) = B u + J_cᵀ λ               (paper eq. eom)
 //   J_c v̇ + J̇_c v = −2 ω_b J_c v − ω_b² (Γ − Γ*)             (holonomic, mild Baumgarte)
@@ -33,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "gaits/gait_library.hpp"
 #include "gaits/gait_table.hpp"
 
 namespace host_sim {
@@ -113,7 +115,16 @@ struct GaitCheckReport {
 };
 
 // Checks one table (see the file comment). Host code: allocates its workspace once per call.
-GaitCheckReport check_gait(const gaits::GaitTable& table, const GaitCheckConfig& config);
+// `next` is the step the impact leads into: null for the one-step orbit (the table itself); for a
+// lateral gait, the table of the mirrored next step, the library's entry at (v_x, −v_y)
+// (gaits/optimizer/gait_problem.hpp: the two-step orbit).
+GaitCheckReport check_gait(const gaits::GaitTable& table, const GaitCheckConfig& config,
+                           const gaits::GaitTable* next = nullptr);
+
+// The table a library plan's impact leads into (check_gait's `next`): the plan itself at v_y = 0,
+// else the plan at (v_x, −v_y), the other step of its two-step orbit; nullptr if the library has
+// no such plan (a malformed library: the caller reports it as a failure).
+const gaits::GaitTable* next_step_plan(const gaits::GaitLibraryPlans& plans, const gaits::GaitTable& table);
 
 // Human-readable report (one line per item, FAIL marked) to `out` (stdout if null).
 void print_gait_check_report(const GaitCheckReport& report, std::FILE* out);

@@ -99,6 +99,7 @@ struct Checker {
   };
 
   const gaits::GaitTable& table;
+  const gaits::GaitTable& next;  // the step the impact leads into (the table itself: one-step orbit)
   const GaitCheckConfig& config;
   dynamics::CassieModel<kKind> model;
   dynamics::CassieConstraintGeometry geometry;
@@ -121,7 +122,8 @@ struct Checker {
   VecV a0;
   dynamics::CassieDynamicsWorkspace<double, kKind, CassieDomain::kDoubleSupport> impact_ws;
 
-  Checker(const gaits::GaitTable& t, const GaitCheckConfig& c) : table(t), config(c) {}
+  Checker(const gaits::GaitTable& t, const GaitCheckConfig& c, const gaits::GaitTable& n)
+      : table(t), next(n), config(c) {}
 
   static constexpr int v_index(int side, int joint) { return 6 + side * kJ + joint; }
 
@@ -923,9 +925,11 @@ struct Checker {
     model_to_table(q, v_plus, x, xd);
     relabel_coordinates(x, px, kNv);
     relabel_coordinates(xd, pxd, kNv);
-    px[0] -= table.vx_mps * T;  // the pelvis advances v_x T per step (table gauge: x = 0 at node 0)
+    // Each step's frame advances (v_x T, v_y T) (table gauge: x = 0 at node 0); P negated y.
+    px[0] -= table.vx_mps * T;
+    px[1] += table.vy_mps * T;
     StateWorst per;
-    compare_state(px, pxd, table.nodes[0], T, per);
+    compare_state(px, pxd, next.nodes[0], T, per);
 
     add_value("constraint", "impact normal impulse", "N s", "right foot", impulse(dynamics::kFootContactRows + 2), 0.0,
               false, T);
@@ -957,8 +961,9 @@ struct Checker {
 
 // One table of model kKind (the dispatch in gait_checker.cpp has checked the model).
 template <CassieModelKind kKind>
-GaitCheckReport check_gait_of_model(const gaits::GaitTable& table, const GaitCheckConfig& config) {
-  auto c = std::make_unique<Checker<kKind>>(table, config);
+GaitCheckReport check_gait_of_model(const gaits::GaitTable& table, const GaitCheckConfig& config,
+                                    const gaits::GaitTable* next) {
+  auto c = std::make_unique<Checker<kKind>>(table, config, next != nullptr ? *next : table);
   c->run();
   return std::move(c->report);
 }

@@ -3,8 +3,9 @@
 
 namespace host_sim {
 
-GaitCheckReport check_simple_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config) {
-  return check_gait_of_model<CassieModelKind::kSimple>(table, config);
+GaitCheckReport check_simple_model_gait(const gaits::GaitTable& table, const GaitCheckConfig& config,
+                                      const gaits::GaitTable* next) {
+  return check_gait_of_model<CassieModelKind::kSimple>(table, config, next);
 }
 
 }  // namespace host_sim

@@ -59,9 +59,11 @@ int main(int argc, char** argv) {
     CassieModelKind kind;
     HessianModel hessian;
     bool seeded;  // the full model seeded by the simple model on the full model's grid
+    bool paper_objective = false;  // the simple model without its pelvis-rate weight (eq. opteqs alone)
   };
   const Case cases[] = {
       {"simple", CassieModelKind::kSimple, HessianModel::kGaussNewton, false},
+      {"simple, paper objective", CassieModelKind::kSimple, HessianModel::kGaussNewton, false, true},
       {"simple, L-BFGS", CassieModelKind::kSimple, HessianModel::kLbfgs, false},
       {"simple, exact", CassieModelKind::kSimple, HessianModel::kExact, false},
       {"full", CassieModelKind::kFull, HessianModel::kGaussNewton, false},
@@ -85,7 +87,8 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     SolverOptions o = options;
     o.hessian = c.hessian;
-    const GaitSettings& settings = c.kind == CassieModelKind::kFull ? full_settings : simple_settings;
+    GaitSettings settings = c.kind == CassieModelKind::kFull ? full_settings : simple_settings;
+    if (c.paper_objective) settings.base_rate_weight = 0.0;
     const std::clock_t c0 = std::clock();
     GaitSolution seed;
     // The seed is mapped node by node, so the simple model is solved again on the full model's grid.

@@ -1,11 +1,16 @@
-// gait-library: solve the periodic step on a grid of forward speeds and bake the firmware's gait
-// library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
-//   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.4] [--vx-step 0.2]
+// gait-library: solve the periodic step on a grid of forward and lateral speeds and bake the
+// firmware's gait library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
+//   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.6] [--vx-step 0.2]
+//                           [--vy-max 0.1] [--vy-step 0.1] [--rate-weight W]
 //                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--ds N] [--ss N] [--no-fallback]
 //                           [--cold] [--dry-run] [--verbose] [--stepping-table FILE SYMBOL]
 //
-// vx = 0 is solved from the cold (standing) guess; the grid is then walked outward in both
-// directions, each speed warm-started from its solved neighbour. If a speed does not converge,
+// The v_y = 0 row first: vx = 0 is solved from the cold (standing) guess; the row is then walked
+// outward in both directions, each speed warm-started from its solved neighbour. Then the lateral
+// rows, outward in |v_y|: one two-step solve at (v_x, +v_y) gives both the entry at +v_y (step A)
+// and the one at −v_y (step B, gait_problem.hpp), warm from the pair at the next smaller |v_y| (the
+// v_y = 0 gait for both steps at the first); if that fails, warm from the solved pair of the
+// neighbouring v_x nearer 0 at the same v_y, then cold. If a speed does not converge,
 // in this order: (1) bridge — solve the halfway speed from the neighbour, then the speed from the
 // halfway solution; (2) more iterations — 2 × max_iter from the best solution available; (3) cold —
 // from the standing guess (measured, simple model, vx −0.4 warm from −0.2: restoration failed at
@@ -108,17 +113,59 @@ GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, boo
   return c;
 }
 
+// The two-step solve at (vx, vy > 0) warm from one solution per step (null: cold), timed and
+// printed; returns {A at +vy, B at −vy}.
+std::vector<GaitSolution> solve_pair_at(Run& run, double vx, double vy, const GaitSolution* warm_a,
+                                        const GaitSolution* warm_b, const std::string& what, double& seconds) {
+  GaitSettings st = run.settings;
+  st.vx_mps = vx;
+  st.vy_mps = vy;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<GaitSolution> s = solve_gait_steps(run.kind, st, run.options, {warm_a, warm_b});
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  seconds += dt;
+  ++run.solves;
+  run.seconds += dt;
+  std::printf("  vx %+6.3f vy ±%5.3f %-24s %-22s %5d it  %6.1f s  viol %9.3g  cost %.9g + %.9g\n", vx, vy,
+              what.c_str(), s[0].status.c_str(), s[0].iterations, dt, s[0].max_violation, s[0].cost, s[1].cost);
+  std::fflush(stdout);
+  return s;
+}
+
+// The pair at (vx, ±vy) with the fallbacks of the file comment. `inner` is the pair (or the
+// v_y = 0 gait twice) at the next smaller |v_y|, `side` the solved pair at the neighbouring v_x
+// nearer 0 at this v_y (null if none).
+std::vector<GaitSolution> solve_pair_entry(Run& run, double vx, double vy, const GaitSolution* inner_a,
+                                           const GaitSolution* inner_b, const GaitSolution* side_a,
+                                           const GaitSolution* side_b, LibraryEntryReport& rep) {
+  rep.seconds = 0;
+  const std::string from = "warm from vy " + fmt("%.3f", inner_a->vy_mps);
+  std::vector<GaitSolution> s = solve_pair_at(run, vx, vy, inner_a, inner_b, from, rep.seconds);
+  rep.route = "pair, " + from;
+  if (s[0].optimal) return s;
+  if (side_a != nullptr) {
+    const std::string side = "warm from vx " + fmt("%+.3f", side_a->vx_mps);
+    s = solve_pair_at(run, vx, vy, side_a, side_b, side, rep.seconds);
+    rep.route = "pair, " + from + " failed; " + side;
+    if (s[0].optimal) return s;
+  }
+  s = solve_pair_at(run, vx, vy, nullptr, nullptr, "cold", rep.seconds);
+  rep.route = "pair, warm failed; cold";
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // The simple model by default: the walking controller's gaits; its solves are about 7× faster than the
   // full model's (docs/gaits.md, Table 1).
   std::string model = "simple", out = "gaits/gait_library_table.cpp", stepping_file, stepping_symbol;
-  // The grid where every entry passes the independent checker and neighbours stay close
-  // (docs/gaits.md: solved on −0.4 … 0.8, the entries at −0.4, 0.6 and 0.8 m/s leave the checker on
-  // pelvis roll with the simple model's SS 10 grid; −0.2 passes it, but its DS pelvis pitch starts
-  // 0.11 rad from vx = 0's, beyond GaitLibrary.BakedStartCoefficientsAreContinuousInVx's bound).
-  double vx_min = 0.0, vx_max = 0.4, vx_step = 0.2;
+  // The grid where every entry passes the independent checker (docs/gaits.md, measured with the
+  // pelvis-rate weight on v_x −0.2 … 0.6 × v_y −0.2 … 0.2: every v_y ±0.2 entry fails on pelvis roll,
+  // 0.27–0.30 rad off the plan at the end of SS, and so does (−0.2, −0.1); the rest pass).
+  double vx_min = 0.0, vx_max = 0.6, vx_step = 0.2;
+  double vy_max = 0.1, vy_step = 0.1;
+  double rate_weight = -1.0;  // < 0: the model's default (GaitSettings::base_rate_weight)
   bool fallback = true, cold = false, dry_run = false;
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
@@ -134,6 +181,9 @@ int main(int argc, char** argv) {
     else if (a == "--vx-min" && has) vx_min = std::atof(argv[++i]);
     else if (a == "--vx-max" && has) vx_max = std::atof(argv[++i]);
     else if (a == "--vx-step" && has) vx_step = std::atof(argv[++i]);
+    else if (a == "--vy-max" && has) vy_max = std::atof(argv[++i]);
+    else if (a == "--vy-step" && has) vy_step = std::atof(argv[++i]);
+    else if (a == "--rate-weight" && has) rate_weight = std::atof(argv[++i]);
     else if (a == "--out" && has) out = argv[++i];
     else if (a == "--max-iter" && has) run.options.max_iter = std::atoi(argv[++i]);
     else if (a == "--ds" && has) ds_intervals = std::atoi(argv[++i]);
@@ -150,7 +200,8 @@ int main(int argc, char** argv) {
       continue;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--out FILE]\n"
+                   "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--vy-max V] [--vy-step V]\n"
+                   "          [--rate-weight W] [--out FILE]\n"
                    "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
                    "          [--hessian lbfgs|exact|gauss-newton]\n"
                    "          [--stepping-table FILE SYMBOL]\n",
@@ -168,23 +219,29 @@ int main(int argc, char** argv) {
   run.settings = default_gait_settings(run.kind);
   if (ds_intervals > 0) run.settings.ds_intervals = ds_intervals;
   if (ss_intervals > 0) run.settings.ss_intervals = ss_intervals;
-  if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0)) {
-    std::fprintf(stderr, "need vx-step > 0 and vx-min <= 0 <= vx-max\n");
+  if (rate_weight >= 0.0) run.settings.base_rate_weight = rate_weight;
+  if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0) || !(vy_step > 0) ||
+      !(vy_max >= 0)) {
+    std::fprintf(stderr, "need vx-step > 0, vx-min <= 0 <= vx-max, vy-step > 0 and vy-max >= 0\n");
     return 2;
   }
   // Grid: 0 plus whole steps either side (so vx = 0 is always an entry).
   const int below = static_cast<int>(std::floor(-vx_min / vx_step + 1e-9));
   const int above = static_cast<int>(std::floor(vx_max / vx_step + 1e-9));
   const int n = below + above + 1;
-  if (n > gaits::kMaxGaitLibraryEntries) {
-    std::fprintf(stderr, "%d grid speeds exceed kMaxGaitLibraryEntries = %d\n", n, gaits::kMaxGaitLibraryEntries);
+  const int lateral = static_cast<int>(std::floor(vy_max / vy_step + 1e-9));  // rows each side of v_y = 0
+  const int rows = 2 * lateral + 1;
+  if (n * rows > gaits::kMaxGaitLibraryEntries) {
+    std::fprintf(stderr, "%d x %d grid speeds exceed kMaxGaitLibraryEntries = %d\n", n, rows,
+                 gaits::kMaxGaitLibraryEntries);
     return 2;
   }
   std::vector<double> grid(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) grid[static_cast<size_t>(i)] = (i - below) * vx_step;
-  std::printf("%s model, %d speeds %+.3f .. %+.3f m/s step %.3f, %s Hessian, max_iter %d%s\n", model.c_str(), n,
-              grid.front(), grid.back(), vx_step, hessian_model_name(run.options.hessian), run.options.max_iter,
-              cold ? ", every speed cold" : "");
+  std::printf("%s model, %d x %d speeds: vx %+.3f .. %+.3f m/s step %.3f, vy ±%.3f step %.3f, %s Hessian, "
+              "max_iter %d%s\n",
+              model.c_str(), n, rows, grid.front(), grid.back(), vx_step, lateral * vy_step, vy_step,
+              hessian_model_name(run.options.hessian), run.options.max_iter, cold ? ", every speed cold" : "");
   std::vector<GaitSolution> sol(static_cast<size_t>(n));
   std::vector<LibraryEntryReport> rep(static_cast<size_t>(n));
   const size_t z = static_cast<size_t>(below);
@@ -198,25 +255,72 @@ int main(int argc, char** argv) {
       if (sol[k].optimal) neighbour = &sol[k];
     }
   }
-  std::printf("\n%s model summary (wall time per entry includes every fallback solve):\n", model.c_str());
-  std::printf("  vx [m/s]  status                 it   seconds  max viol   cost         T_ds [s]  route\n");
+  // The lateral rows: table[r][i] at v_y = (r − lateral) vy_step, v_x = grid[i]; row `lateral` is
+  // the v_y = 0 row just solved.
+  std::vector<std::vector<GaitSolution>> table(static_cast<size_t>(rows), std::vector<GaitSolution>(sol.size()));
+  std::vector<std::vector<LibraryEntryReport>> report(static_cast<size_t>(rows),
+                                                      std::vector<LibraryEntryReport>(sol.size()));
+  const size_t mid = static_cast<size_t>(lateral);
+  table[mid] = sol;
+  report[mid] = rep;
+  std::vector<int> order;  // v_x indices outward from v_x = 0, so the side neighbour is solved first
+  for (int i = below; i < n; ++i) order.push_back(i);
+  for (int i = below - 1; i >= 0; --i) order.push_back(i);
+  for (int j = 1; j <= lateral; ++j) {
+    const size_t up = mid + static_cast<size_t>(j), down = mid - static_cast<size_t>(j);
+    const size_t in_up = up - 1, in_down = j == 1 ? mid : down + 1;  // the pair at the next smaller |v_y|
+    for (const int i : order) {
+      const size_t k = static_cast<size_t>(i);
+      const size_t side = i > below ? k - 1 : k + 1;
+      const bool has_side = i != below && table[up][side].optimal && table[down][side].optimal;
+      const bool has_inner = !cold && table[in_up][k].optimal && table[in_down][k].optimal;
+      LibraryEntryReport& r = report[up][k];
+      std::vector<GaitSolution> pair;
+      if (has_inner) {
+        pair = solve_pair_entry(run, grid[k], j * vy_step, &table[in_up][k], &table[in_down][k],
+                                has_side && fallback ? &table[up][side] : nullptr,
+                                has_side && fallback ? &table[down][side] : nullptr, r);
+      } else {
+        r.seconds = 0;
+        pair = solve_pair_at(run, grid[k], j * vy_step, nullptr, nullptr, "cold", r.seconds);
+        r.route = "pair, cold";
+      }
+      table[up][k] = pair[0];
+      table[down][k] = pair[1];
+      r.vx_mps = grid[k];
+      r.vy_mps = j * vy_step;
+      report[down][k] = r;
+      report[down][k].vy_mps = -j * vy_step;
+      report[down][k].route += " (step B)";
+    }
+  }
+  std::printf("\n%s model summary (wall time per entry includes every fallback solve; a pair's is on both):\n",
+              model.c_str());
+  std::printf("  vx [m/s]  vy [m/s]  status                 it   seconds  max viol   cost         T_ds [s]  route\n");
   bool all = true;
   double total = 0;
-  for (int i = 0; i < n; ++i) {
-    const size_t k = static_cast<size_t>(i);
-    const GaitSolution& s = sol[k];
-    all = all && s.optimal;
-    total += rep[k].seconds;
-    std::printf("  %+6.3f    %-22s %4d  %7.1f  %9.3g  %-12.9g %.4f    %s\n", grid[k], s.status.c_str(), s.iterations,
-                rep[k].seconds, s.max_violation, s.cost, s.ds_duration_s, rep[k].route.c_str());
+  std::vector<GaitSolution> flat;
+  std::vector<LibraryEntryReport> flat_report;
+  for (size_t r = 0; r < table.size(); ++r) {
+    for (size_t k = 0; k < table[r].size(); ++k) {
+      const GaitSolution& s = table[r][k];
+      all = all && s.optimal;
+      if (r >= mid) total += report[r][k].seconds;
+      std::printf("  %+6.3f    %+6.3f    %-22s %4d  %7.1f  %9.3g  %-12.9g %.4f    %s\n", grid[k], s.vy_mps,
+                  s.status.c_str(), s.iterations, report[r][k].seconds, s.max_violation, s.cost, s.ds_duration_s,
+                  report[r][k].route.c_str());
+      flat.push_back(s);
+      flat_report.push_back(report[r][k]);
+    }
   }
-  std::printf("  %d solves, %.1f s total, %.1f s per entry\n", run.solves, total, total / n);
+  std::printf("  %d solves, %.1f s total, %.1f s per entry\n", run.solves, total, total / (n * rows));
   if (!all) {
     std::fprintf(stderr, "not every speed is optimal; %s not written\n", out.c_str());
     return 1;
   }
   if (dry_run) return 0;
-  if (!write_gait_library(sol, rep, command, out, static_cast<int>(z), stepping_symbol)) {
+  if (!write_gait_library(flat, flat_report, n, command, out, static_cast<int>(mid * sol.size() + z),
+                          stepping_symbol)) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;
   }

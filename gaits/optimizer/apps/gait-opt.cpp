@@ -1,6 +1,8 @@
 // gait-opt: solve the stepping-in-place gait of one model and (optionally) write its table.
-//   build/host/gait-opt --model simple|full [--vx V] [--hessian lbfgs|exact|gauss-newton] [--seed-simple]
+//   build/host/gait-opt --model simple|full [--vx V] [--vy V] [--hessian lbfgs|exact|gauss-newton] [--seed-simple]
 //                       [--table gaits/gait_table_stepping_simple.cpp --symbol kGaitSteppingSimple]
+// --vy ≠ 0 solves the two-step orbit (gait_problem.hpp) and prints both steps; its tables are
+// written by gait-library, so --table needs v_y = 0.
 // --rank prints the numerical rank of the active constraints at the solution and the dependent
 // rows (gaits/optimizer/active_rank.hpp).
 // --hessian picks the step's Hessian model (gaits/optimizer/ipopt_solver.hpp; default gauss-newton).
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "gaits/optimizer/gait_solve.hpp"
 #include "gaits/optimizer/table_writer.hpp"
@@ -31,6 +34,8 @@ int main(int argc, char** argv) {
     else if (a == "--table" && i + 1 < argc) table = argv[++i];
     else if (a == "--symbol" && i + 1 < argc) symbol = argv[++i];
     else if (a == "--vx" && i + 1 < argc) settings.vx_mps = std::atof(argv[++i]);
+    else if (a == "--vy" && i + 1 < argc) settings.vy_mps = std::atof(argv[++i]);
+    else if (a == "--rate-weight" && i + 1 < argc) settings.base_rate_weight = std::atof(argv[++i]);
     else if (a == "--pelvis-z" && i + 2 < argc) {
       settings.pelvis_z_lo_m = std::atof(argv[++i]);
       settings.pelvis_z_hi_m = std::atof(argv[++i]);
@@ -52,7 +57,7 @@ int main(int argc, char** argv) {
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else if (a == "--swing-spring-accel" && i + 1 < argc) settings.swing_spring_max_accel_radps2 = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--pelvis-z LO HI]\n"
+      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--vy M_PER_S] [--pelvis-z LO HI]\n"
                    "          [--hessian lbfgs|exact|gauss-newton]\n"
                    "          [--seed-simple] [--quiet]\n"
                    "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
@@ -62,34 +67,45 @@ int main(int argc, char** argv) {
     }
   }
   const CassieModelKind kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
-  GaitSolution seed;
+  if (!table.empty() && settings.vy_mps != 0.0) {
+    std::fprintf(stderr, "--table needs --vy 0 (lateral gaits are baked by gait-library)\n");
+    return 2;
+  }
+  std::vector<GaitSolution> seed;
+  std::vector<const GaitSolution*> warm;
   if (seed_simple && kind == CassieModelKind::kFull) {
     // On the full model's grid (the seed is mapped node by node).
-    seed = solve_gait(CassieModelKind::kSimple, settings, options);
-    std::printf("seed: simple model %s, %d iterations, total %.3f s\n", seed.status.c_str(), seed.iterations,
-                seed.total_seconds);
+    seed = solve_gait_steps(CassieModelKind::kSimple, settings, options);
+    std::printf("seed: simple model %s, %d iterations, total %.3f s\n", seed[0].status.c_str(), seed[0].iterations,
+                seed[0].total_seconds);
+    for (const GaitSolution& g : seed) warm.push_back(g.z.empty() ? nullptr : &g);
   }
-  const GaitSolution s = solve_gait(kind, settings, options, seed.z.empty() ? nullptr : &seed);
-  // FNV-1a of the solution's bytes: two runs agree bit for bit iff their fingerprints agree.
-  unsigned long long fingerprint = 1469598103934665603ull;
-  for (const double v : s.z) {
-    const unsigned char* b = reinterpret_cast<const unsigned char*>(&v);
-    for (size_t k = 0; k < sizeof v; ++k) fingerprint = (fingerprint ^ b[k]) * 1099511628211ull;
+  const std::vector<GaitSolution> steps = solve_gait_steps(kind, settings, options, warm);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const GaitSolution& g = steps[k];
+    // FNV-1a of the solution's bytes: two runs agree bit for bit iff their fingerprints agree.
+    unsigned long long fingerprint = 1469598103934665603ull;
+    for (const double v : g.z) {
+      const unsigned char* b = reinterpret_cast<const unsigned char*>(&v);
+      for (size_t j = 0; j < sizeof v; ++j) fingerprint = (fingerprint ^ b[j]) * 1099511628211ull;
+    }
+    const std::string which = steps.size() > 1 ? (k == 0 ? " step A" : " step B") : "";
+    std::printf("%s model%s: %s, %d iterations, cost %.9g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
+                "total %.3f s, vy %+.3f, T_ds %.4f s, solution %016llx\n",
+                model.c_str(), which.c_str(), g.status.c_str(), g.iterations, g.cost, g.max_violation,
+                g.ipopt_seconds, g.eval_seconds, g.total_seconds, g.vy_mps, g.ds_duration_s, fingerprint);
   }
-  std::printf("%s model: %s, %d iterations, cost %.9g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
-              "total %.3f s, T_ds %.4f s, solution %016llx\n",
-              model.c_str(), s.status.c_str(), s.iterations, s.cost, s.max_violation, s.ipopt_seconds,
-              s.eval_seconds, s.total_seconds, s.ds_duration_s, fingerprint);
+  const GaitSolution& s = steps.front();
   if (!table.empty()) {
     if (!s.optimal) {
       std::fprintf(stderr, "not optimal; table not written\n");
       return 1;
     }
     std::string generator = "build/host/gait-opt";
-    if (!seed.z.empty()) {
+    if (!seed.empty()) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, " (seeded by the simple model: %d iterations, %.1f s)", seed.iterations,
-                    seed.total_seconds);
+      std::snprintf(buf, sizeof buf, " (seeded by the simple model: %d iterations, %.1f s)", seed[0].iterations,
+                    seed[0].total_seconds);
       generator += buf;
     }
     if (!write_gait_table(s, symbol, table, generator)) {

@@ -137,13 +137,46 @@ TEST(GaitChecker, TrackingIsTheCommandedErrorDynamicsFromTheStartError) {
 }
 
 // Every gait of the baked library (gaits/gait_library.hpp) passes too: the walking controller
-// blends these.
+// blends these. A lateral gait's periodicity is checked into the other step of its two-step orbit
+// (the plan at (v_x, −v_y)), which must exist.
 TEST(GaitChecker, PassesEveryBakedLibraryGait) {
-  CHECK(gaits::kGaitLibraryPlans.num_tables > 0);
-  for (int i = 0; i < gaits::kGaitLibraryPlans.num_tables; ++i) {
-    const host_sim::GaitCheckReport r = baseline(*gaits::kGaitLibraryPlans.tables[i]);
+  const gaits::GaitLibraryPlans& plans = gaits::kGaitLibraryPlans;
+  CHECK(plans.num_tables > 0);
+  for (int i = 0; i < plans.num_tables; ++i) {
+    const gaits::GaitTable* next = host_sim::next_step_plan(plans, *plans.tables[i]);
+    CHECK_TEXT(next != nullptr, plans.tables[i]->name);
+    const host_sim::GaitCheckReport r = host_sim::check_gait(*plans.tables[i], {}, next);
     CHECK_TEXT(r.pass, failing_items(r).c_str());
   }
+}
+
+// A lateral gait is one step of a two-step orbit: closed into itself (the one-step periodicity,
+// next = null) its impact state misses its own start by the lateral advance and the asymmetry of
+// the two steps, so the periodicity checks fail; into the mirrored step they pass (above). Also
+// the partner lookup: the plan at (v_x, −v_y), and the table itself at v_y = 0.
+TEST(GaitChecker, ChecksALateralGaitIntoTheOtherStepOfItsOrbit) {
+  const gaits::GaitLibraryPlans& plans = gaits::kGaitLibraryPlans;
+  int lateral = 0;
+  for (int i = 0; i < plans.num_tables; ++i) {
+    const gaits::GaitTable& t = *plans.tables[i];
+    const gaits::GaitTable* next = host_sim::next_step_plan(plans, t);
+    if (t.vy_mps == 0.0) {
+      CHECK(next == &t);
+      continue;
+    }
+    ++lateral;
+    CHECK(next != nullptr && next != &t);
+    DOUBLES_EQUAL(-t.vy_mps, next->vy_mps, 0.0);
+    DOUBLES_EQUAL(t.vx_mps, next->vx_mps, 0.0);
+    const host_sim::GaitCheckReport self = host_sim::check_gait(t, {});
+    CHECK(self.status == host_sim::GaitCheckStatus::kOk);
+    CHECK_TEXT(!self.pass, t.name);
+    CHECK_TEXT(!item(self, "periodic base position").pass() || !item(self, "periodic base velocity").pass() ||
+                   !item(self, "periodic joint angles").pass(),
+               t.name);
+  }
+  UT_PRINT(StringFromFormat("%d lateral plans", lateral).asCharString());
+  CHECK(lateral > 0);
 }
 
 // The full table (DS 32 / SS 20) passes with its swing springs held quasi-static (the NLP bounds
@@ -161,7 +194,8 @@ TEST(GaitChecker, PassesTheBakedFullTable) {
 // The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.01 rad further forward
 // in DS (the interior Bézier coefficients, so DS still meets SS) unloads the right foot early;
 // the checker lifts it there (f_z = 0 to the bisection's precision, never a pull on the ground)
-// and reports how early (measured: 6.8 ms on the current table).
+// and reports how early (measured: 4.3 ms on the current table, 6.8 ms before the simple model's
+// pelvis-rate weight): beyond the 2.5 ms tolerance, below the 9 ms a gross error would give.
 TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
   auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
   for (int c = 1; c + 1 < gaits::kBezierCoefficients; ++c) t->alpha_ds[5][c] += 0.01;
@@ -171,7 +205,8 @@ TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
   const host_sim::GaitCheckItem& early = item(r, "lift before plan");
   CHECK_FALSE(early.pass());
   DOUBLES_EQUAL(t->ds_duration_s - r.lift_time_s, early.value, 1e-12);
-  CHECK(early.value > 5e-3 && early.value < 9e-3);
+  UT_PRINT(StringFromFormat("lift %.4g ms before the plan", 1e3 * early.value).asCharString());
+  CHECK(early.value > host_sim::GaitCheckConfig{}.lift_early_tol_s && early.value < 9e-3);
   DOUBLES_EQUAL(0.0, item(r, "lift force (right f_z at lift)").value, 1e-3);
 }
 

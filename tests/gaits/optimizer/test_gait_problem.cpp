@@ -1,0 +1,121 @@
+// The two-step orbit of a lateral command (gaits/optimizer/gait_problem.hpp) against the one-step
+// NLP it is built from: at z = [z₁, z₁] (both steps the same point z₁ of the one-step NLP) every
+// row of the pair equals the one-step row it copies, except the base-y relabelling rows, which
+// differ by each step's frame advance ∓v_y T exactly (closed form), and the lateral gauge, which
+// holds. Also the per-step extract / warm-start round trip. No solve: structure only.
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gaits/optimizer/gait_problem.hpp"
+#include "tests/support/test_harness_plugins.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+namespace {
+
+using gaits::opt::CassieModelKind;
+using gaits::opt::GaitProblem;
+using gaits::opt::GaitSettings;
+
+constexpr double kVx_mps = 0.1, kVy_mps = 0.05;
+
+GaitSettings small_grid(double vy_mps) {
+  GaitSettings st = gaits::opt::default_gait_settings(CassieModelKind::kSimple);
+  st.ds_intervals = 2;
+  st.ss_intervals = 2;
+  st.vx_mps = kVx_mps;
+  st.vy_mps = vy_mps;
+  return st;
+}
+
+// The first row whose label starts with `prefix` (−1 if none).
+int first_row(const gaits::opt::BlockNlp& nlp, const std::string& prefix) {
+  for (int r = 0; r < nlp.num_rows; ++r) {
+    if (nlp.row_label[static_cast<size_t>(r)].rfind(prefix, 0) == 0) return r;
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_GROUP(GaitProblemPair){};
+
+TEST(GaitProblemPair, IsTwoCopiesOfTheStepClosedIntoEachOtherWithTheLateralAdvance) {
+  test_support::ScopedAllowEigenHeap allow;
+  using Problem = GaitProblem<CassieModelKind::kSimple>;
+  Problem one(small_grid(0.0));
+  Problem pair(small_grid(kVy_mps));
+  gaits::opt::BlockNlp& n1 = one.nlp();
+  gaits::opt::BlockNlp& n2 = pair.nlp();
+  constexpr int nv = Problem::kNv;
+  LONGS_EQUAL(1, static_cast<long>(one.steps.size()));
+  LONGS_EQUAL(2, static_cast<long>(pair.steps.size()));
+  LONGS_EQUAL(2 * n1.num_vars, n2.num_vars);
+  // Each step's rows, then the closures (impact nv + relabel nv each), then the lateral gauge.
+  const int step_rows = n1.num_rows - 2 * nv;
+  LONGS_EQUAL(2 * n1.num_rows + 1, n2.num_rows);
+  LONGS_EQUAL(0, pair.steps[0].first_var);
+  LONGS_EQUAL(n1.num_vars, pair.steps[1].first_var);
+  DOUBLES_EQUAL(kVy_mps, pair.steps[0].vy_mps, 0.0);
+  DOUBLES_EQUAL(-kVy_mps, pair.steps[1].vy_mps, 0.0);
+
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> z1 = n1.x0;
+  for (double& zi : z1) zi += 0.02 * u(rng);
+  std::vector<double> z2(z1);
+  z2.insert(z2.end(), z1.begin(), z1.end());
+  std::vector<double> g1(static_cast<size_t>(n1.num_rows)), g2(static_cast<size_t>(n2.num_rows));
+  n1.constraints(z1.data(), g1.data());
+  n2.constraints(z2.data(), g2.data());
+
+  for (int s = 0; s < 2; ++s) {
+    for (int r = 0; r < step_rows; ++r) {
+      const size_t r2 = static_cast<size_t>(s * step_rows + r);
+      STRCMP_EQUAL(n1.row_label[static_cast<size_t>(r)].c_str(), n2.row_label[r2].c_str());
+      DOUBLES_EQUAL(g1[static_cast<size_t>(r)], g2[r2], 0.0);
+    }
+  }
+  const double T = z1[static_cast<size_t>(one.steps[0].t_ds)] + z1[static_cast<size_t>(one.steps[0].t_ss)];
+  const int impact1 = first_row(n1, "impact"), relabel1 = first_row(n1, "relabel");
+  const char* closures[2][2] = {{"impact A->B", "relabel A->B"}, {"impact B->A", "relabel B->A"}};
+  for (int c = 0; c < 2; ++c) {
+    const int impact2 = first_row(n2, closures[c][0]), relabel2 = first_row(n2, closures[c][1]);
+    CHECK(impact2 >= 0 && relabel2 >= 0);
+    for (int i = 0; i < nv; ++i) {
+      DOUBLES_EQUAL(g1[static_cast<size_t>(impact1 + i)], g2[static_cast<size_t>(impact2 + i)], 0.0);
+      // Row 1 (base y): b0_y + e_end,y − v_y,e T_e; step A's v_y,e = +v_y, step B's −v_y.
+      const double advance = i == 1 ? (c == 0 ? -kVy_mps : kVy_mps) * T : 0.0;
+      DOUBLES_EQUAL(g1[static_cast<size_t>(relabel1 + i)] + advance, g2[static_cast<size_t>(relabel2 + i)], 1e-15);
+    }
+  }
+  // y_A0 − y_B0 = 0 at two equal steps.
+  DOUBLES_EQUAL(0.0, g2[static_cast<size_t>(first_row(n2, "pair gauge"))], 0.0);
+}
+
+TEST(GaitProblemPair, ExtractsAndWarmStartsEachStepFromItsOwnBlock) {
+  test_support::ScopedAllowEigenHeap allow;
+  using Problem = GaitProblem<CassieModelKind::kSimple>;
+  Problem pair(small_grid(kVy_mps));
+  gaits::opt::BlockNlp& n2 = pair.nlp();
+  std::vector<double> z(static_cast<size_t>(n2.num_vars));
+  for (size_t i = 0; i < z.size(); ++i) z[i] = 1e-3 * static_cast<double>(i);
+  gaits::opt::GaitSolution a, b;
+  pair.extract(z, a, 0);
+  pair.extract(z, b, 1);
+  LONGS_EQUAL(pair.steps[1].num_vars, static_cast<long>(b.z.size()));
+  DOUBLES_EQUAL(z[static_cast<size_t>(pair.steps[1].first_var)], b.z.front(), 0.0);
+  DOUBLES_EQUAL(kVy_mps, a.vy_mps, 0.0);
+  DOUBLES_EQUAL(-kVy_mps, b.vy_mps, 0.0);
+  DOUBLES_EQUAL(-kVy_mps, b.settings.vy_mps, 0.0);
+  // Step B's solution warms step A of another pair (and vice versa): each lands in its own block.
+  Problem other(small_grid(kVy_mps));
+  other.warm_start(b, 0);
+  other.warm_start(a, 1);
+  for (int i = 0; i < pair.steps[0].num_vars; ++i) {
+    DOUBLES_EQUAL(b.z[static_cast<size_t>(i)], other.nlp().x0[static_cast<size_t>(i)], 0.0);
+    DOUBLES_EQUAL(a.z[static_cast<size_t>(i)], other.nlp().x0[static_cast<size_t>(pair.steps[1].first_var + i)], 0.0);
+  }
+}

@@ -55,8 +55,8 @@ constexpr int kMaxGaitLibraryEntries = 64;  // bound of num_vx · num_vy and of 
 // Flash budget of the baked library: 64 KiB of the target's 2048 KiB flash
 // (linker/cortex_m7_mps2_an500.ld, FLASH LENGTH = 2048K; the whole image was 114 KB of text when
 // the library was added), so the library can grow to the full kMaxGaitLibraryEntries grid
-// (64 × 872 B + descriptor = 55.8 KB). The baked 3 × 3 library (v_x 0 … 0.4, v_y ±0.1 m/s) is
-// 7872 B. Until the controller references kGaitLibrary the linker's --gc-sections leaves it out of
+// (64 × 872 B + descriptor = 55.8 KB). The baked 4 × 3 library (v_x 0 … 0.6, v_y ±0.1 m/s) is
+// 12 × 872 + 24 = 10488 B. Until the controller references kGaitLibrary the linker's --gc-sections leaves it out of
 // the image.
 constexpr std::size_t kGaitLibraryFlashBudget_bytes = 64u * 1024u;
 

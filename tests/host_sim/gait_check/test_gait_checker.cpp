@@ -153,7 +153,8 @@ TEST(GaitChecker, PassesEveryBakedLibraryGait) {
 // A lateral gait is one step of a two-step orbit: closed into itself (the one-step periodicity,
 // next = null) its impact state misses its own start by the lateral advance and the asymmetry of
 // the two steps, so the periodicity checks fail; into the mirrored step they pass (above). Also
-// the partner lookup: the plan at (v_x, −v_y), and the table itself at v_y = 0.
+// the partner lookup: the plan at (v_x, −v_y), and the table itself at v_y = 0. (The closed-loop
+// self-check runs on the first lateral plan only: 3 s each under ASan.)
 TEST(GaitChecker, ChecksALateralGaitIntoTheOtherStepOfItsOrbit) {
   const gaits::GaitLibraryPlans& plans = gaits::kGaitLibraryPlans;
   int lateral = 0;
@@ -164,10 +165,10 @@ TEST(GaitChecker, ChecksALateralGaitIntoTheOtherStepOfItsOrbit) {
       CHECK(next == &t);
       continue;
     }
-    ++lateral;
     CHECK(next != nullptr && next != &t);
     DOUBLES_EQUAL(-t.vy_mps, next->vy_mps, 0.0);
     DOUBLES_EQUAL(t.vx_mps, next->vx_mps, 0.0);
+    if (lateral++ > 0) continue;
     const host_sim::GaitCheckReport self = host_sim::check_gait(t, {});
     CHECK(self.status == host_sim::GaitCheckStatus::kOk);
     CHECK_TEXT(!self.pass, t.name);

@@ -27,6 +27,9 @@
 //  bounds. Swing leg: sole yaw bound, hip yaw bound. Average velocity: each step's frame
 //  advances by (v_x T, v_y T) — the next step starts from P(x_end − [v_x T, v_y T, 0 …]), T = T_ds +
 //  T_ss, base x = 0 at every step's DS start (the gauge). Stepping in place: v_x = v_y = 0.
+//  Objective: Σ_nodes ṗ_bᵀ ṗ_b (eq. opteqs) + w_u Σ_nodes uᵀu, w_u = 1e-4 (seed authors' weight;
+//  makes the over-actuated DS torques unique); the simple model adds a pelvis-rate weight
+//  (GaitSettings::base_rate_weight).
 //
 // Lateral speed needs two steps. P negates y, so a one-step orbit (the step is its own mirror
 // image) has zero average lateral velocity: its lateral displacement d is undone by the mirrored
@@ -34,12 +37,11 @@
 // stance, the trailing one closes it), so the NLP holds two steps: A, left stance at +v_y, and B,
 // the right-stance step mirrored into left stance — which is step A of the command −v_y. Closure
 // A → P → B → P → A, each with its own frame advance (+v_y T_A, then −v_y T_B): over the two steps
-// the world displacement is d_A − d_B = v_y (T_A + T_B). Two gauge rows replace what the one-step
+// the world displacement is d_A − d_B = v_y (T_A + T_B). One gauge row replaces what the one-step
 // symmetry fixed: the world's lateral translation (y_A0 = y_B0, each step's pelvis starts at the
-// same lateral offset in its own frame) and its rotation (yaw_A0 + yaw_A,end = 0: the mean heading
-// is the command frame's x axis, so v_x and v_y stay body-forward and body-lateral).
-//  Objective: Σ_nodes ṗ_bᵀ ṗ_b (eq. opteqs) + w_u Σ_nodes uᵀu, w_u = 1e-4 (seed authors' weight;
-//  makes the over-actuated DS torques unique).
+// same lateral offset in its own frame). The heading needs none: the landing soles' yaw rows (DS
+// start) fix it; a mean-heading row (yaw_A0 + yaw_A,end = 0) on top over-constrained the pair
+// (measured: the pair without it reached a lower cost, 25.383 against 25.388 at v_y = 0.1).
 #include <string>
 #include <vector>
 

@@ -11,7 +11,7 @@ namespace gaits::opt {
 
 // What IPOPT's step uses for the Hessian of the Lagrangian L = σ f + Σ μ_i g_i:
 //  - kLbfgs: IPOPT's limited-memory quasi-Newton approximation of ∇²L;
-//  - kExact: ∇²L itself, the constraints' curvature by the tape (hessian_tape.hpp);
+//  - kExact: ∇²L itself, the constraints' curvature by the tape (ad_tape.hpp);
 //  - kGaussNewton: σ ∇²f only. The gait objective ½ Σ w_i z_i² is a sum of squares, so this is the
 //    constrained Gauss-Newton method: the step minimises the objective's exact quadratic model
 //    subject to the linearised constraints, and drops Σ μ_i ∇²g_i. The model is positive

@@ -4,7 +4,7 @@
 // Every constraint row (and nothing else) is a sum of block contributions. A block reads a fixed
 // list of global variables z_b and adds f_b(z_b) (M rows) to a fixed list of global rows. Its dense
 // Jacobian ∂f_b/∂z_b is exact, by reverse-mode automatic differentiation on a tape
-// (gaits/optimizer/hessian_tape.hpp): one recording of the functor, then ⌈M / K⌉ reverse sweeps of
+// (gaits/optimizer/ad_tape.hpp): one recording of the functor, then ⌈M / K⌉ reverse sweeps of
 // K rows each. (Forward-mode Eigen::AutoDiffScalar with 24-wide derivative vectors, used before,
 // made the Jacobian half of the full model's solve time.) The Jacobian structure of the NLP is the
 // union of the blocks' dense (row, variable) pairs, de-duplicated.
@@ -26,9 +26,9 @@
 //     H_b[:, j] ≈ (g(z + ε_j e_j) − g(z − ε_j e_j)) / (2 ε_j),   ε_j = kHessianStep·max(1, |z_j|),
 // whose error is O(ε²·f''') + O(ulp·|g|/ε) ≈ 1e-10 relative. That is the generic fallback
 // (Block::hessian_columns); AD blocks compute the same columns exactly and far cheaper by
-// second-order reverse AD on a tape (gaits/optimizer/hessian_tape.hpp): one recording of the
+// second-order reverse AD on a tape (gaits/optimizer/ad_tape.hpp): one recording of the
 // functor, then K = kHessianDirections columns per pair of sweeps over the tape, against two
-// Jacobians per column. The symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_hessian_tape.cpp
+// Jacobians per column. The symmetric pairs within the nonlinear set are averaged. tests/gaits/optimizer/test_ad_tape.cpp
 // checks the tape against the differences on every block of both models' NLPs.
 #include <algorithm>
 #include <cmath>
@@ -38,7 +38,7 @@
 #include <utility>
 #include <vector>
 
-#include "gaits/optimizer/hessian_tape.hpp"
+#include "gaits/optimizer/ad_tape.hpp"
 
 namespace gaits::opt {
 

@@ -1,4 +1,4 @@
-// The tape (gaits/optimizer/hessian_tape.hpp) against independent references: its Jacobians against
+// The tape (gaits/optimizer/ad_tape.hpp) against independent references: its Jacobians against
 // central differences of the functors evaluated in double, on every block of both models' gait
 // NLPs; its Hessians against closed-form second derivatives of elementary functions and against
 // central differences of the gradient (Block::hessian_columns, the generic fallback) on every
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "gaits/optimizer/gait_problem.hpp"
-#include "gaits/optimizer/hessian_tape.hpp"
+#include "gaits/optimizer/ad_tape.hpp"
 #include "gaits/optimizer/nlp_blocks.hpp"
 #include "tests/support/test_harness_plugins.hpp"
 
@@ -96,13 +96,23 @@ std::vector<double> perturbed_start(const gaits::opt::BlockNlp& nlp, std::mt1993
   return x;
 }
 
+// f = 2 z0 z1 + 3 z1 through a chain of operations that fold.
+struct Folded {
+  static constexpr int kN = 2, kM = 1;
+  template <class S>
+  void operator()(const S* z, S* f) const {
+    const S zero(0.0), one(1.0);
+    f[0] = (2.0 * z[0] * one + zero) * (z[1] + 0.0) + 3.0 * z[1] * 1.0 + z[0] * 0.0 - zero * z[1];
+  }
+};
+
 }  // namespace
 
-TEST_GROUP(HessianTape){};
+TEST_GROUP(AdTape){};
 
 // All three columns in one group (K = 8 ≥ 3) and one column per group (K = 1, three pairs of
 // sweeps over the same recording) equal the closed form.
-TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
+TEST(AdTape, ElementaryFunctionsMatchTheClosedForm) {
   const double points[3][3] = {{0.7, 1.3, 0.4}, {-0.5, 2.1, -0.8}, {1.9, 0.6, 1.1}};
   const double mu[3] = {1.5, -0.7, 2.3};
   for (const auto& z : points) {
@@ -121,11 +131,50 @@ TEST(HessianTape, ElementaryFunctionsMatchTheClosedForm) {
 }
 
 // Outputs that are constants (no tape node) or inputs themselves are handled.
-TEST(HessianTape, ConstantAndLinearOutputsHaveZeroHessian) {
+TEST(AdTape, ConstantAndLinearOutputsHaveZeroHessian) {
   const double z[2] = {0.3, -0.2}, mu[3] = {1.0, 2.0, 3.0};
   double H[4] = {1, 1, 1, 1};
   gaits::opt::hessian_columns<8>(Linear{}, z, mu, 2, H, 2);
   for (double h : H) DOUBLES_EQUAL(0.0, h, 0.0);
+}
+
+// Constant folding: operations by an exact 0 or 1, adding 0, or on constants only, record no node,
+// and what is recorded still differentiates to the closed form (c = 2 z0 z1 + 3 z1 through a chain
+// of folded operations).
+TEST(AdTape, FoldedOperationsRecordNothingAndKeepTheDerivatives) {
+  using gaits::opt::TapeScalar;
+  gaits::opt::Tape& tape = gaits::opt::ad_tape();
+  tape.node.assign(1, {0, 0, 0.0, 0.0});
+  tape.curvature.assign(1, {0.0, 0.0, 0.0});
+  const TapeScalar z0 = TapeScalar::input(0.7), z1 = TapeScalar::input(-1.3);
+  const size_t inputs = tape.node.size();
+  const TapeScalar zero(0.0), one(1.0), two(2.0);
+  CHECK_EQUAL(z0.node(), (z0 * 1.0).node());
+  CHECK_EQUAL(z0.node(), (1.0 * z0).node());
+  CHECK_EQUAL(z0.node(), (z0 + 0.0).node());
+  CHECK_EQUAL(z0.node(), (0.0 + z0).node());
+  CHECK_EQUAL(z0.node(), (z0 - 0.0).node());
+  CHECK_EQUAL(z0.node(), (z0 / 1.0).node());
+  CHECK_EQUAL(z0.node(), (z0 * one).node());
+  CHECK_EQUAL(z0.node(), (zero + z0).node());
+  CHECK_TRUE((z0 * 0.0).is_constant());
+  CHECK_TRUE((zero * z1).is_constant());
+  CHECK_TRUE((two * one + zero).is_constant());
+  CHECK_EQUAL(inputs, tape.node.size());
+  DOUBLES_EQUAL(0.0, (z0 * 0.0).value(), 0.0);
+  CHECK_TRUE(std::isnan((TapeScalar(std::nan("")) * 0.0).value()));  // the value is still a · 0
+
+  const double z[2] = {0.7, -1.3}, mu[1] = {1.0};
+  double f[1], J[2], H[4];
+  gaits::opt::value_and_jacobian<8>(Folded{}, z, f, J);
+  DOUBLES_EQUAL(2.0 * 0.7 * -1.3 + 3.0 * -1.3, f[0], 1e-15);
+  DOUBLES_EQUAL(2.0 * -1.3, J[0], 1e-15);
+  DOUBLES_EQUAL(2.0 * 0.7 + 3.0, J[1], 1e-15);
+  gaits::opt::hessian_columns<8>(Folded{}, z, mu, 2, H, 2);
+  DOUBLES_EQUAL(0.0, H[0], 0.0);
+  DOUBLES_EQUAL(2.0, H[1], 1e-15);
+  DOUBLES_EQUAL(2.0, H[2], 1e-15);
+  DOUBLES_EQUAL(0.0, H[3], 0.0);
 }
 
 // Every block of the gait NLPs at a perturbed initial point: the tape's Jacobian against central
@@ -167,11 +216,11 @@ void check_every_jacobian() {
   CHECK(checked > 50);
 }
 
-TEST(HessianTape, JacobianEqualsFiniteDifferencesOnEverySimpleModelBlock) {
+TEST(AdTape, JacobianEqualsFiniteDifferencesOnEverySimpleModelBlock) {
   check_every_jacobian<CassieModelKind::kSimple>();
 }
 
-TEST(HessianTape, JacobianEqualsFiniteDifferencesOnEveryFullModelBlock) {
+TEST(AdTape, JacobianEqualsFiniteDifferencesOnEveryFullModelBlock) {
   check_every_jacobian<CassieModelKind::kFull>();
 }
 
@@ -210,6 +259,6 @@ void check_every_block() {
   CHECK(checked > 20);
 }
 
-TEST(HessianTape, EqualsFiniteDifferencesOnEverySimpleModelBlock) { check_every_block<CassieModelKind::kSimple>(); }
+TEST(AdTape, EqualsFiniteDifferencesOnEverySimpleModelBlock) { check_every_block<CassieModelKind::kSimple>(); }
 
-TEST(HessianTape, EqualsFiniteDifferencesOnEveryFullModelBlock) { check_every_block<CassieModelKind::kFull>(); }
+TEST(AdTape, EqualsFiniteDifferencesOnEveryFullModelBlock) { check_every_block<CassieModelKind::kFull>(); }

@@ -84,11 +84,35 @@ void GaitProblem<kKind>::standing_guess(std::vector<double>& xs) const {
   xs[2] = -p(2);
 }
 
-// Minimum-norm static (u, λ) at pose x for domain kDomain: B u + J_vᵀ λ = G(q) (initial guess).
+// The leaf-spring joints' NLP coordinates (shin, heel spring; left leg first). Empty for the
+// simple model, whose springs are welded.
+template <CassieModelKind kKind>
+std::vector<int> spring_coordinates() {
+  using GM = GaitModel<kKind>;
+  if constexpr (kKind == CassieModelKind::kFull) {
+    static_assert(GM::leg_index(1, cassie::kShin) == dynamics::cassie_v_index<kKind>(cassie::LegSide::kRight, cassie::kShin));
+    return {GM::leg_index(0, cassie::kShin), GM::leg_index(0, cassie::kHeelSpring), GM::leg_index(1, cassie::kShin),
+            GM::leg_index(1, cassie::kHeelSpring)};
+  }
+  return {};
+}
+
+// Static (u, λ) at pose x for domain kDomain (initial guess): the minimum-norm solution of
+//     B u + J_vᵀ λ + S τ_s = G(q) − F_s(q),
+// where τ_s is the extra torque the leaf springs (S: their columns) must carry. The springs are
+// unactuated, so without τ_s the only way to hold their joints at x is through the contact and
+// loop forces on a millimetre lever: on the full model that guess had ±3.3e4 N of lateral foot
+// force and ±3.2e4 N·m of hip roll torque (IPOPT then crawled for 40 iterations at step 1e-4, and
+// whether it reached the optimum at 110 iterations or another at 800 was a matter of rounding).
+// The springs carry τ_s by deflecting: *spring_deflection_rad (per spring_coordinates()) is the
+// change of the spring angles that makes F_s supply it, δ = −τ_s / k.
 template <CassieModelKind kKind, CassieDomain kDomain>
-void static_guess(const GaitModel<kKind>& gm, const std::vector<double>& x, double* u, double* lambda) {
+void static_guess(const GaitModel<kKind>& gm, const std::vector<double>& x, double* u, double* lambda,
+                  std::vector<double>* spring_deflection_rad) {
   using GM = GaitModel<kKind>;
   constexpr int nv = GM::kNv, nq = GM::kNq, nc = dynamics::cassie_domain_rows(kDomain), nm = 10;
+  constexpr int ns = kKind == CassieModelKind::kFull ? 4 : 0;
+  const std::vector<int> springs = spring_coordinates<kKind>();
   Eigen::Matrix<double, nq, 1> q;
   nlp_to_model<double, nq, nv>(x.data(), nullptr, nullptr, q, nullptr, nullptr);
   const Eigen::Matrix<double, nv, 1> zero = Eigen::Matrix<double, nv, 1>::Zero();
@@ -100,18 +124,24 @@ void static_guess(const GaitModel<kKind>& gm, const std::vector<double>& x, doub
   g -= dynamics::cassie_spring_forces<double, kKind>(gm.springs, q, zero);
   dynamics::HolonomicConstraints<double, nc, nv> hc;
   dynamics::cassie_domain_constraints<double, kKind, kDomain>(gm.model, gm.geometry, q, kin, hc);
-  Eigen::Matrix<double, nv, nm + nc> A;
+  Eigen::Matrix<double, nv, nm + nc + ns> A = Eigen::Matrix<double, nv, nm + nc + ns>::Zero();
   A.template leftCols<nm>() = dynamics::cassie_actuation_matrix<kKind>();
-  A.template rightCols<nc>() = hc.J.transpose();
+  A.template middleCols<nc>(nm) = hc.J.transpose();
+  for (int i = 0; i < ns; ++i) A(springs[static_cast<size_t>(i)], nm + nc + i) = 1.0;
   // Torques weighted 1, forces weighted 1e-2 (forces are ~100× larger for the same "effort").
-  Eigen::Matrix<double, nm + nc, 1> w = Eigen::Matrix<double, nm + nc, 1>::Ones();
-  w.template tail<nc>().setConstant(1e2);
+  Eigen::Matrix<double, nm + nc + ns, 1> w = Eigen::Matrix<double, nm + nc + ns, 1>::Ones();
+  w.template segment<nc>(nm).setConstant(1e2);
   const Eigen::Matrix<double, nv, nv> AWAt = A * w.asDiagonal() * A.transpose() +
                                              1e-9 * Eigen::Matrix<double, nv, nv>::Identity();
   const Eigen::Matrix<double, nv, 1> y = AWAt.ldlt().solve(g);
-  const Eigen::Matrix<double, nm + nc, 1> sol = w.asDiagonal() * (A.transpose() * y);
+  const Eigen::Matrix<double, nm + nc + ns, 1> sol = w.asDiagonal() * (A.transpose() * y);
   for (int i = 0; i < nm; ++i) u[i] = sol(i);
   for (int i = 0; i < nc; ++i) lambda[i] = sol(nm + i);
+  spring_deflection_rad->assign(static_cast<size_t>(ns), 0.0);
+  for (int i = 0; i < ns; ++i) {
+    const double k = i % 2 == 0 ? gm.springs.shin_stiffness_Nm_per_rad : gm.springs.heel_stiffness_Nm_per_rad;
+    (*spring_deflection_rad)[static_cast<size_t>(i)] = -sol(nm + nc + i) / k;
+  }
 }
 
 template <CassieModelKind kKind>
@@ -290,13 +320,18 @@ void GaitProblem<kKind>::build() {
       }
       S.ss_nodes.push_back(v);
     }
+    // Each domain's static guess, its springs deflected under the domain's load.
+    const std::vector<int> springs = spring_coordinates<kKind>();
+    std::vector<double> deflection;
     for (const NodeVars& v : S.ds_nodes) {
       static_guess<kKind, CassieDomain::kDoubleSupport>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                        &n.x0[static_cast<size_t>(v.lambda)]);
+                                                        &n.x0[static_cast<size_t>(v.lambda)], &deflection);
+      for (size_t i = 0; i < springs.size(); ++i) n.x0[static_cast<size_t>(v.x + springs[i])] += deflection[i];
     }
     for (const NodeVars& v : S.ss_nodes) {
       static_guess<kKind, CassieDomain::kSingleSupportLeft>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                            &n.x0[static_cast<size_t>(v.lambda)]);
+                                                            &n.x0[static_cast<size_t>(v.lambda)], &deflection);
+      for (size_t i = 0; i < springs.size(); ++i) n.x0[static_cast<size_t>(v.x + springs[i])] += deflection[i];
     }
     n.x_lo[S.ds_nodes[0].x + 0] = n.x_hi[S.ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
     n.x_lo[S.ds_nodes.back().lambda + 7] = n.x_hi[S.ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0

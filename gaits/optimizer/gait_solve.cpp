@@ -13,8 +13,8 @@ struct PolishedResult : SolveResult {
   std::string hessian;
 };
 constexpr int kMaxGaussNewtonIterations = 400;
-PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options, bool polish) {
-  polish = polish && options.hessian == HessianModel::kGaussNewton && options.max_iter > 0;
+PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options) {
+  const bool polish = options.hessian == HessianModel::kGaussNewton && options.max_iter > 0;
   SolverOptions first = options;
   if (polish) {
     first.acceptable_tol = 1.0;  // the scaled dual error is what stalls; the other two decide
@@ -52,7 +52,7 @@ std::vector<GaitSolution> solve_model(const GaitSettings& settings, const Solver
   for (int i = 0; i < n_steps && i < static_cast<int>(warm.size()); ++i) {
     if (warm[static_cast<size_t>(i)] != nullptr) problem.warm_start(*warm[static_cast<size_t>(i)], i);
   }
-  const PolishedResult r = newton_polished(problem.nlp(), options, n_steps > 1);
+  const PolishedResult r = newton_polished(problem.nlp(), options);
   std::vector<GaitSolution> out(static_cast<size_t>(n_steps));
   for (int i = 0; i < n_steps; ++i) {
     GaitSolution& s = out[static_cast<size_t>(i)];

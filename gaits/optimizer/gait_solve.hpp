@@ -14,14 +14,16 @@ namespace gaits::opt {
 // solve's statistics and its own settings hash; its cost is its step's share of the objective
 // (which is separable over the variables, so the shares add up to the solve's objective).
 //
-// Newton finish (two-step orbits, Gauss-Newton Hessian): the Gauss-Newton step drops the
-// constraints' curvature, so it converges linearly, and on the two-step orbit it stalls next to
-// the optimum (measured, simple model at v_y = 0.1 cold: the objective 25.38306 by iteration 80,
-// the dual infeasibility then stuck near 0.1 until restoration failed at iteration 781). So the
-// pair's solve stops at IPOPT's acceptable level (10 iterates feasible to constr_viol_tol with a
+// Newton finish (Gauss-Newton Hessian): the Gauss-Newton step drops the constraints' curvature, so
+// it converges linearly, and next to the optimum it crawls or stalls (measured: on the two-step
+// orbit, simple model at v_y = 0.1 cold, the objective 25.38306 by iteration 80, the dual
+// infeasibility then stuck near 0.1 until restoration failed at iteration 781; on the full model at
+// v_y = 0 the objective final to 1e-9 by iteration 38 of 65, the rest spent on the dual error). So
+// the solve stops at IPOPT's acceptable level (10 iterates feasible to constr_viol_tol with a
 // relative objective change ≤ 1e-8) and finishes with the exact Hessian from that primal-dual
-// point (warm_start_init_point): Newton's local convergence certifies the optimum. The
-// Gauss-Newton stage stops after at most 400 iterations either way.
+// point (warm_start_init_point): Newton's local convergence certifies the optimum (the full model:
+// 51 + 4 iterations, 8.8 s, against 65 and 10.0 s). A solve that is optimal before the acceptable
+// level needs no finish. The Gauss-Newton stage stops after at most 400 iterations either way.
 std::vector<GaitSolution> solve_gait_steps(CassieModelKind kind, const GaitSettings& settings,
                                            const SolverOptions& options,
                                            const std::vector<const GaitSolution*>& warm = {});

@@ -7,8 +7,9 @@ set -euo pipefail
 bin=build/host
 # The full model seeded by the simple model's solution on the full model's grid: from the standing
 # guess the Gauss-Newton solve ends in either of two local optima (cost 24.87 or 29.63, T_ds 0.03 or
-# 0.08 s) depending on rounding (the MUMPS ordering decides); seeded, it found 24.87 with every
-# ordering tried (docs/gaits.md).
+# 0.08 s) depending on rounding (the MUMPS ordering decides: since the guess carries the springs,
+# 4 of 5 orderings reach 24.87, AMF 29.63); seeded, it found 24.87 with every ordering tried
+# (docs/gaits.md).
 "$bin/gait-opt" --model full --seed-simple --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
 # The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both. The
 # default grid (v_x 0 … 0.6, v_y ±0.1 m/s) is where every entry passes the checker (docs/gaits.md).

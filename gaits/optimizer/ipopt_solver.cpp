@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <dlfcn.h>
+
 #include "gaits/optimizer/active_rank.hpp"
 
 namespace gaits::opt {
@@ -213,6 +215,21 @@ void print_worst_rows(const BlockNlp& nlp, const std::vector<double>& z, int cou
   }
 }
 
+namespace {
+// SCOTCH's ordering draws from one process-wide pseudo-random generator (fixed seed), so the n-th
+// solve of a process ordered its KKT system differently from the first: a solve's rounding, hence
+// its iteration count and, between local optima, its result, depended on how many solves the
+// process had run before (the full model's cold solve: 55 iterations in gait-opt, 97 as the fifth
+// solve of gait-bench). Resetting the generator before each solve makes every solve the same as
+// in a fresh process. Looked up at run time: MUMPS links SCOTCH, the optimizer does not, and a
+// MUMPS built with another ordering library needs no reset.
+void reset_scotch_random_state() {
+  using ResetFn = void (*)();
+  static const ResetFn reset = reinterpret_cast<ResetFn>(dlsym(RTLD_DEFAULT, "SCOTCH_randomReset"));
+  if (reset != nullptr) reset();
+}
+}  // namespace
+
 SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveResult* warm) {
   SolveResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -279,6 +296,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   // this NLP (IPOPT 1.90 vs 1.97 s over the full model's first 30 iterations). SCOTCH reads the
   // variable when it orders, i.e. inside OptimizeTNLP.
   setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
+  reset_scotch_random_state();
   const auto t0 = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(tnlp);
   result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

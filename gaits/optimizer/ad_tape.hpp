@@ -57,10 +57,8 @@ inline Tape& ad_tape() {
   return tape;
 }
 
-// Constant folding: an operation whose operands are all constants, or that multiplies by an exact
-// 0 or 1 or adds an exact 0, records nothing (the rigid-body recursions are full of both: joint
-// axes, zero offsets, the first term of a sum). Values and derivatives are the same; the tape is
-// shorter, and every sweep is proportionally cheaper.
+// Constant folding (see the top of the file): an operation on constants only, by an exact 0 or 1,
+// or adding an exact 0 returns a constant or its operand instead of recording a node.
 class TapeScalar {
  public:
   TapeScalar() : TapeScalar(0.0) {}

@@ -62,8 +62,15 @@ HOST_ONLY_PATTERNS := host_sim/% tests/% gaits/optimizer/% hal/host/% hal/posix/
 # Variants: host (optimised, the programs and the plain test run) and asan (sanitised tests).
 # -g1 (line tables only): the template-heavy dynamics/AD code compiles a third faster and its
 # objects are ~8x smaller than with -g, and sanitizer reports still name file and line.
+# UBSan without its three pointer checks (alignment, null, object-size): instrumenting every
+# reference of the Eigen/AD templates with them made the sanitised compile 1.6x slower
+# (tests/algorithms/dynamics/test_cassie_dynamics_autodiff.cpp: 180 s against 110 s) and the
+# sanitised build most of `make test`'s time, while ASan already stops on a null or out-of-object
+# access, and Eigen's own assertions (on in this variant) on a misaligned fixed-size object. Every
+# other UBSan check stays (signed overflow, shifts, division by zero, float-to-int overflow,
+# bounds, bool/enum values, missing return, unreachable, vptr aside: no RTTI in firmware code).
 VARIANT_FLAGS_host := -O2 -g1 -DNDEBUG
-VARIANT_FLAGS_asan := -O1 -g1 -fsanitize=address,undefined -fno-sanitize=vptr \
+VARIANT_FLAGS_asan := -O1 -g1 -fsanitize=address,undefined -fno-sanitize=vptr,alignment,null,object-size \
                       -fno-sanitize-recover=all -fno-omit-frame-pointer
 VARIANT_LDFLAGS_asan := -fsanitize=address,undefined
 

@@ -2,6 +2,7 @@
 // closed forms, its controller against the table's own node 0, and its ability to fail — copies of
 // a baked table with a corrupted Bézier coefficient, a reduced friction coefficient, or scaled
 // torque limits must each be flagged by the check that measures them.
+#include <algorithm>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
@@ -142,7 +143,14 @@ TEST(GaitChecker, TrackingIsTheCommandedErrorDynamicsFromTheStartError) {
 TEST(GaitChecker, PassesEveryBakedLibraryGait) {
   const gaits::GaitLibraryPlans& plans = gaits::kGaitLibraryPlans;
   CHECK(plans.num_tables > 0);
-  for (int i = 0; i < plans.num_tables; ++i) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitised build runs the checker's code on the grid's two corners (2.5 s a plan there, 30 s
+  // for all twelve); the plain build checks every plan.
+  const int stride = std::max(1, plans.num_tables - 1);
+#else
+  const int stride = 1;
+#endif
+  for (int i = 0; i < plans.num_tables; i += stride) {
     const gaits::GaitTable* next = host_sim::next_step_plan(plans, *plans.tables[i]);
     CHECK_TEXT(next != nullptr, plans.tables[i]->name);
     const host_sim::GaitCheckReport r = host_sim::check_gait(*plans.tables[i], {}, next);

@@ -10,12 +10,12 @@ namespace {
 double blend(double a, double b, double w) { return (1.0 - w) * a + w * b; }
 
 // Where a command falls on one axis of the grid: between grid speeds lo and hi = lo + 1 at weight
-// w ∈ [0, 1], or on a grid speed (blend = false, lo = hi = that index), after clamping.
+// w ∈ (0, 1), or on a grid speed (lo = hi = that index: that grid line is used directly, no blend),
+// after clamping.
 struct AxisBracket {
   int lo;
   int hi;
   double w;
-  bool blend;       // false: on a grid speed (or a one-speed axis): use grid line lo directly
   bool clamped;     // the command was beyond the grid on this axis
   double speed_mps; // the command clamped to the grid (the grid's own double when on a grid speed)
 };
@@ -30,7 +30,7 @@ double grid_speed(const GaitLibrary& library, bool lateral, int i) {
 // kMaxGaitLibraryEntries speeds).
 AxisBracket bracket_axis(const GaitLibrary& library, bool lateral, double command_mps) {
   const int n = lateral ? library.num_vy : library.num_vx;
-  AxisBracket b{0, 0, 0.0, false, false, 0.0};
+  AxisBracket b{0, 0, 0.0, false, 0.0};
   if (!(command_mps > grid_speed(library, lateral, 0))) {
     b.clamped = command_mps < grid_speed(library, lateral, 0);
     b.speed_mps = grid_speed(library, lateral, 0);
@@ -55,17 +55,17 @@ AxisBracket bracket_axis(const GaitLibrary& library, bool lateral, double comman
   b.lo = hi - 1;
   b.hi = hi;
   b.w = (command_mps - s_lo) / (s_hi - s_lo);
-  b.blend = true;
   b.speed_mps = command_mps;
   return b;
 }
 
 // One scalar of the bilinear blend of the header: a00 = e(lo_x, lo_y), a10 = e(hi_x, lo_y),
-// a01 = e(lo_x, hi_y), a11 = e(hi_x, hi_y); an axis that is not blended takes its lo line as is.
+// a01 = e(lo_x, hi_y), a11 = e(hi_x, hi_y); an axis on a grid speed (lo = hi) takes its lo line as is.
 double blend2(double a00, double a10, double a01, double a11, const AxisBracket& x, const AxisBracket& y) {
-  const double lo_row = x.blend ? blend(a00, a10, x.w) : a00;
-  if (!y.blend) return lo_row;
-  const double hi_row = x.blend ? blend(a01, a11, x.w) : a01;
+  const bool blend_x = x.lo != x.hi;
+  const double lo_row = blend_x ? blend(a00, a10, x.w) : a00;
+  if (y.lo == y.hi) return lo_row;
+  const double hi_row = blend_x ? blend(a01, a11, x.w) : a01;
   return blend(lo_row, hi_row, y.w);
 }
 

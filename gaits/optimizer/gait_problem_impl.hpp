@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <type_traits>
 
 #include "gaits/optimizer/gait_functors.hpp"
 #include "gaits/optimizer/gait_problem.hpp"
@@ -320,19 +321,24 @@ void GaitProblem<kKind>::build() {
       }
       S.ss_nodes.push_back(v);
     }
-    // Each domain's static guess, its springs deflected under the domain's load.
-    const std::vector<int> springs = spring_coordinates<kKind>();
-    std::vector<double> deflection;
-    for (const NodeVars& v : S.ds_nodes) {
-      static_guess<kKind, CassieDomain::kDoubleSupport>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                        &n.x0[static_cast<size_t>(v.lambda)], &deflection);
-      for (size_t i = 0; i < springs.size(); ++i) n.x0[static_cast<size_t>(v.x + springs[i])] += deflection[i];
-    }
-    for (const NodeVars& v : S.ss_nodes) {
-      static_guess<kKind, CassieDomain::kSingleSupportLeft>(gm_, x_stand, &n.x0[static_cast<size_t>(v.u)],
-                                                            &n.x0[static_cast<size_t>(v.lambda)], &deflection);
-      for (size_t i = 0; i < springs.size(); ++i) n.x0[static_cast<size_t>(v.x + springs[i])] += deflection[i];
-    }
+    // Each domain's static guess, its springs deflected under the domain's load: one solve per
+    // domain (every node starts at the same pose), copied to its nodes.
+    auto static_start = [&](const std::vector<NodeVars>& nodes, auto domain) {
+      const NodeVars& first = nodes.front();
+      std::vector<double> deflection;
+      static_guess<kKind, decltype(domain)::value>(gm_, x_stand, &n.x0[static_cast<size_t>(first.u)],
+                                                   &n.x0[static_cast<size_t>(first.lambda)], &deflection);
+      const std::vector<int> springs = spring_coordinates<kKind>();
+      for (const NodeVars& v : nodes) {
+        if (&v != &first) {
+          std::copy_n(n.x0.begin() + first.u, nm, n.x0.begin() + v.u);
+          std::copy_n(n.x0.begin() + first.lambda, first.num_lambda, n.x0.begin() + v.lambda);
+        }
+        for (size_t i = 0; i < springs.size(); ++i) n.x0[static_cast<size_t>(v.x + springs[i])] += deflection[i];
+      }
+    };
+    static_start(S.ds_nodes, std::integral_constant<CassieDomain, CassieDomain::kDoubleSupport>{});
+    static_start(S.ss_nodes, std::integral_constant<CassieDomain, CassieDomain::kSingleSupportLeft>{});
     n.x_lo[S.ds_nodes[0].x + 0] = n.x_hi[S.ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
     n.x_lo[S.ds_nodes.back().lambda + 7] = n.x_hi[S.ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0
     n.x0[S.ds_nodes.back().lambda + 7] = 0.0;

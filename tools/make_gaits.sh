@@ -5,11 +5,10 @@
 # tables are only ever replaced by optimal ones. Review `git diff gaits/` before committing.
 set -euo pipefail
 bin=build/host
-# The full model seeded by the simple model's solution on the full model's grid: from the standing
-# guess the Gauss-Newton solve ends in either of two local optima (cost 24.87 or 29.63, T_ds 0.03 or
-# 0.08 s) depending on rounding (the MUMPS ordering decides: since the guess carries the springs,
-# 4 of 5 orderings reach 24.87, AMF 29.63); seeded, it found 24.87 with every ordering tried
-# (docs/gaits.md).
+# The full model seeded by the simple model's solution on the full model's grid. The NLP has two
+# local optima (cost 24.87 or 29.63, T_ds 0.03 or 0.08 s; the second's table fails the checker);
+# cold from the standing guess the initial T_ds picks the basin (a quarter into its range: 24.87),
+# and seeded it found 24.87 with every ordering and rounding probe tried (docs/gaits.md).
 "$bin/gait-opt" --model full --seed-simple --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
 # The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both. The
 # default grid (v_x 0 … 0.6, v_y ±0.1 m/s) is where every entry passes the checker (docs/gaits.md).

@@ -56,7 +56,25 @@ ActiveRankReport active_constraint_rank(const BlockNlp& nlp, const std::vector<d
   const Eigen::VectorXd diag = qr.matrixQR().diagonal().cwiseAbs();
   r.largest_pivot = diag.size() > 0 ? diag(0) : 0.0;
   const auto& perm = qr.colsPermutation().indices();
-  for (int i = r.rank; i < m; ++i) r.dependent.push_back(labels[static_cast<size_t>(perm(i))]);
+  // A P = Q R: a column beyond the rank is Σ_j w_j (basis column j) with R11 w = R12's column.
+  const auto R11 = qr.matrixQR().topLeftCorner(r.rank, r.rank).triangularView<Eigen::Upper>();
+  for (int i = r.rank; i < m; ++i) {
+    r.dependent.push_back(labels[static_cast<size_t>(perm(i))]);
+    const Eigen::VectorXd w = R11.solve(qr.matrixQR().col(i).head(r.rank));
+    std::vector<int> order(static_cast<size_t>(r.rank));
+    for (int j = 0; j < r.rank; ++j) order[static_cast<size_t>(j)] = j;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return std::fabs(w(a)) > std::fabs(w(b)); });
+    std::vector<std::string> terms;
+    const double w_max = r.rank > 0 ? std::fabs(w(order[0])) : 0.0;
+    for (int j = 0; j < std::min(r.rank, ActiveRankReport::kMaxTerms); ++j) {
+      const int c = order[static_cast<size_t>(j)];
+      if (!(std::fabs(w(c)) >= 1e-6 * w_max) || w_max == 0.0) break;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, " (%+.3g)", w(c));
+      terms.push_back(labels[static_cast<size_t>(perm(c))] + buf);
+    }
+    r.combination.push_back(terms);
+  }
   for (int i = std::max(0, r.rank - 5); i < std::min<int>(static_cast<int>(diag.size()), r.rank + 5); ++i) {
     r.smallest_pivots.push_back(diag(i));
   }
@@ -70,7 +88,11 @@ void print_active_rank(const ActiveRankReport& r, int max_labels) {
   for (double p : r.smallest_pivots) std::printf(" %.2e", p);
   std::printf("\n");
   const int shown = std::min<int>(max_labels, static_cast<int>(r.dependent.size()));
-  for (int i = 0; i < shown; ++i) std::printf("  dependent: %s\n", r.dependent[static_cast<size_t>(i)].c_str());
+  for (int i = 0; i < shown; ++i) {
+    std::printf("  dependent: %s =", r.dependent[static_cast<size_t>(i)].c_str());
+    for (const std::string& t : r.combination[static_cast<size_t>(i)]) std::printf(" %s", t.c_str());
+    std::printf("\n");
+  }
   if (shown < static_cast<int>(r.dependent.size())) {
     std::printf("  ... %zu more\n", r.dependent.size() - static_cast<size_t>(shown));
   }

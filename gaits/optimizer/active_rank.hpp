@@ -19,6 +19,10 @@ struct ActiveRankReport {
   int num_active = 0;  // active rows + active variable bounds
   int rank = 0;
   std::vector<std::string> dependent;  // labels of the num_active − rank items beyond the rank (pivot order)
+  // Per dependent item: the items of the rank's basis it is a combination of, largest weight first
+  // (at most kMaxTerms, weights |w| ≥ 1e-6 of the largest), as "label (weight)".
+  static constexpr int kMaxTerms = 8;
+  std::vector<std::vector<std::string>> combination;
   std::vector<double> smallest_pivots;  // |R_ii| around the rank cut, largest first
   double largest_pivot = 0.0;
 };

@@ -194,6 +194,11 @@ class GaitProblem {
  public:
   using GM = GaitModel<kKind>;
   static constexpr int kNv = GM::kNv;
+  // The coordinate of a step's first node that its relabelling rows leave out (−1: none), and how
+  // many rows that is: the simple model's right tarsus follows from its linear loop (close_step).
+  static constexpr int kRelabelSkipped =
+      kKind == CassieModelKind::kSimple ? GM::leg_index(1, dynamics::CassieModelTraits<kKind>::kTarsus) : -1;
+  static constexpr int kRelabelRows = kRelabelSkipped < 0 ? kNv : kNv - 1;
 
   explicit GaitProblem(const GaitSettings& settings);
   const GaitSettings& settings() const { return settings_; }

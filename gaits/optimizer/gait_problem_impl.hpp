@@ -340,13 +340,44 @@ void GaitProblem<kKind>::build() {
     static_start(S.ds_nodes, std::integral_constant<CassieDomain, CassieDomain::kDoubleSupport>{});
     static_start(S.ss_nodes, std::integral_constant<CassieDomain, CassieDomain::kSingleSupportLeft>{});
     n.x_lo[S.ds_nodes[0].x + 0] = n.x_hi[S.ds_nodes[0].x + 0] = 0.0;  // gauge: base x = 0 at DS start
-    n.x_lo[S.ds_nodes.back().lambda + 7] = n.x_hi[S.ds_nodes.back().lambda + 7] = 0.0;  // lift: f_z = 0
-    n.x0[S.ds_nodes.back().lambda + 7] = 0.0;
+    // Bounds are said once. SS starts where DS ends (the lift rows: x and ẋ equal), so its first
+    // node's x, ẋ bounds would repeat the DS end's, a dependent pair whenever one is active
+    // (measured: the pelvis pitch, `gait-opt --rank --ds 2 --ss 2 --vx 0.1`). Likewise the first
+    // DS node's pose is the last SS node's relabelled (close_step): where the relabelling maps a
+    // coordinate's bounds onto themselves they are left to the last node (measured: the pelvis pitch
+    // at v_x 0.6). Base x (the gauge) and y (shifted by the lateral advance) keep theirs, as does a
+    // coordinate the relabelling skips.
+    for (int i = 0; i < nv; ++i) {
+      n.x_lo[S.ss_nodes[0].x + i] = n.x_lo[S.ss_nodes[0].xd + i] = -kInf;
+      n.x_hi[S.ss_nodes[0].x + i] = n.x_hi[S.ss_nodes[0].xd + i] = kInf;
+    }
+    {
+      const Relabel<kKind> P;
+      for (int i = 2; i < nv; ++i) {
+        const int j = P.source[i];
+        const double lo = P.sign[i] > 0.0 ? x_lo[j] : -x_hi[j], hi = P.sign[i] > 0.0 ? x_hi[j] : -x_lo[j];
+        if (i == kRelabelSkipped || lo != x_lo[i] || hi != x_hi[i]) continue;
+        n.x_lo[S.ds_nodes[0].x + i] = -kInf;
+        n.x_hi[S.ds_nodes[0].x + i] = kInf;
+      }
+    }
+    // Lift (DS end): the trailing (right) sole's whole wrench is zero, not only its f_z. With f_z = 0
+    // its friction, ZMP and torsion rows say the same (|f_x| ≤ μ·0, ...), but as four pairs of
+    // opposite active inequalities, whose gradients are dependent: LICQ fails at every optimum
+    // (`gait-opt --rank`), and IPOPT's last iterations crawled on the multipliers' freedom. Those
+    // rows are not added at this node (build_step).
+    for (int c = 5; c < 10; ++c) n.x_lo[S.ds_nodes.back().lambda + c] = n.x_hi[S.ds_nodes.back().lambda + c] = 0.0;
+    for (int c = 5; c < 10; ++c) n.x0[S.ds_nodes.back().lambda + c] = 0.0;
     n.x0[S.ds_nodes.back().lambda + 2] = weight_N;
 
     S.alpha_ds = n.add_vars(kDsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
     S.alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
-    S.t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s, 0.5 * (st.ds_duration_lo_s + st.ds_duration_hi_s));
+    // T_ds starts a quarter into its range. From the standing guess the full model has two optima
+    // with T_ds at either bound (cost 24.87 at 0.03 s; 29.63 at 0.08 s, whose table fails gait-check
+    // between nodes), and the initial T_ds picks the basin (measured, `gait-opt --model full`:
+    // 0.035–0.05 s → 24.87, 0.06–0.07 s → 29.63; from the midpoint, 0.055 s, rounding decided).
+    S.t_ds = n.add_vars(1, st.ds_duration_lo_s, st.ds_duration_hi_s,
+                        st.ds_duration_lo_s + 0.25 * (st.ds_duration_hi_s - st.ds_duration_lo_s));
     S.t_ss = n.add_vars(1, st.ss_duration_s, st.ss_duration_s, st.ss_duration_s);
     S.impulse = n.add_vars(nc_ds, -kInf, kInf, 0.0, 1.0 / kImpulseScale);
     n.x_lo[S.impulse + 2] = n.x_lo[S.impulse + 7] = 0.0;
@@ -372,7 +403,7 @@ void GaitProblem<kKind>::build() {
       node_rows(v, DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
                 OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd}, nc_ds, kDsOutputs, S.alpha_ds, S.t_ds, s, "ds",
                 k_label);
-      friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
+      if (k < st.ds_intervals) friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
       n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
       if (k == 0) {
         const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
@@ -414,6 +445,11 @@ void GaitProblem<kKind>::build() {
       // Quarter and three-quarter phases: the nearest nodes (N = 10: nodes 3 and 8 — N/4 = 2.5 is
       // not a node, and an exact test would silently drop the bound; found by gait-check).
       if (k == (N + 2) / 4 || k == (3 * N + 2) / 4) n.g_lo[sw] = st.min_clearance_quarter_m;
+      // At the last node the sole lands: its height is 0 through the next DS's start row (relabelled),
+      // and the bound z ≥ 0 active on top of it would be a dependent row. (At the first node it is
+      // not: the DS before holds the sole on the ground only up to the collocation's drift, and
+      // without the bound the optimum let it sink, cost 12.2391 instead of 12.2464.)
+      if (k == N) n.g_lo[sw] = -kInf;
       n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
       node_links(S.ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, S.alpha_ss, S.t_ss, "ss",
                  k_label);
@@ -430,20 +466,30 @@ void GaitProblem<kKind>::build() {
     n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
                    cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(E.impulse, nc_ds)}), range(r, nv),
                    nv));
+    // One row per coordinate of b's first node, but for the simple model not the right tarsus's. Its
+    // loop closure Γ_s = θ_k + θ_t − c is linear in q, so the trapezoidal collocation with Γ̈_s = 0
+    // keeps each leg's Γ_s exactly constant along a step: the left loop row at DS start sets
+    // Γ_L = 0, and the relabelling of the knees and tarsi says Γ_R = Γ_L twice (left of b from right
+    // of e, right of b from left of e), one dependent row (`gait-opt --rank`). Without the right
+    // tarsus's row, Γ_R of b is the Γ_L of the step after it, 0, and the tarsus follows.
     const Relabel<kKind> P;
-    const int rr = n.add_rows(nv, 0.0, 0.0, "relabel" + label);
-    std::vector<double> a(static_cast<size_t>(nv * (2 * nv + 2)), 0.0);
+    constexpr int skipped = kRelabelSkipped, n_rows = kRelabelRows;
+    static_assert(skipped < 0 || skipped > 1, "rows 0 and 1 (base x, y: the frame advance) are never skipped");
+    const int rr = n.add_rows(n_rows, 0.0, 0.0, "relabel" + label);
     const int cols = 2 * nv + 2;
-    for (int i = 0; i < nv; ++i) {
-      a[static_cast<size_t>(i * cols + i)] = 1.0;
-      a[static_cast<size_t>(i * cols + nv + P.source[i])] = -P.sign[i];
+    std::vector<double> a(static_cast<size_t>(n_rows * cols), 0.0);
+    for (int i = 0, row = 0; i < nv; ++i) {
+      if (i == skipped) continue;
+      a[static_cast<size_t>(row * cols + i)] = 1.0;
+      a[static_cast<size_t>(row * cols + nv + P.source[i])] = -P.sign[i];
+      ++row;
     }
     a[static_cast<size_t>(2 * nv)] = st.vx_mps;  // row 0 (base x), columns T_ds, T_ss of e
     a[static_cast<size_t>(2 * nv + 1)] = st.vx_mps;
     a[static_cast<size_t>(cols + 2 * nv)] = -E.vy_mps;  // row 1 (base y); zero (no entry) at v_y = 0
     a[static_cast<size_t>(cols + 2 * nv + 1)] = -E.vy_mps;
-    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {E.t_ds, E.t_ss}}), range(rr, nv),
-                                              std::move(a)));
+    n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {E.t_ds, E.t_ss}}),
+                                              range(rr, n_rows), std::move(a)));
   };
 
   steps.assign(st.vy_mps != 0.0 ? 2 : 1, StepVars{});

@@ -1,5 +1,6 @@
 // gait-opt --rank (gaits/optimizer/active_rank.hpp) on NLPs whose active set is known by hand.
 #include <memory>
+#include <string>
 
 #include "gaits/optimizer/active_rank.hpp"
 #include "tests/support/test_harness_plugins.hpp"
@@ -60,4 +61,9 @@ TEST(ActiveRank, ARowThatRepeatsAnotherIsReportedDependent) {
   CHECK_EQUAL(3, r.rank);
   CHECK_EQUAL(1, static_cast<int>(r.dependent.size()));
   CHECK_TEXT(r.dependent[0] == "sum[0]" || r.dependent[0] == "twice[0]", r.dependent[0].c_str());
+  // ... as the combination of the basis it is: twice = 2 sum, or sum = 0.5 twice.
+  LONGS_EQUAL(1, static_cast<long>(r.combination.size()));
+  LONGS_EQUAL(1, static_cast<long>(r.combination[0].size()));
+  const std::string expected = r.dependent[0] == "twice[0]" ? "sum[0] (+2)" : "twice[0] (+0.5)";
+  STRCMP_EQUAL(expected.c_str(), r.combination[0][0].c_str());
 }

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "gaits/optimizer/active_rank.hpp"
 #include "gaits/optimizer/gait_problem.hpp"
+#include "gaits/optimizer/ipopt_solver.hpp"
 #include "tests/support/test_harness_plugins.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -53,8 +55,11 @@ TEST(GaitProblemPair, IsTwoCopiesOfTheStepClosedIntoEachOtherWithTheLateralAdvan
   LONGS_EQUAL(1, static_cast<long>(one.steps.size()));
   LONGS_EQUAL(2, static_cast<long>(pair.steps.size()));
   LONGS_EQUAL(2 * n1.num_vars, n2.num_vars);
-  // Each step's rows, then the closures (impact nv + relabel nv each), then the lateral gauge.
-  const int step_rows = n1.num_rows - 2 * nv;
+  // Each step's rows, then the closures (impact nv + relabel kRelabelRows each), then the lateral
+  // gauge.
+  constexpr int relabel_rows = Problem::kRelabelRows;
+  LONGS_EQUAL(nv - 1, relabel_rows);  // the simple model's right tarsus follows from its loop
+  const int step_rows = n1.num_rows - nv - relabel_rows;
   LONGS_EQUAL(2 * n1.num_rows + 1, n2.num_rows);
   LONGS_EQUAL(0, pair.steps[0].first_var);
   LONGS_EQUAL(n1.num_vars, pair.steps[1].first_var);
@@ -86,6 +91,8 @@ TEST(GaitProblemPair, IsTwoCopiesOfTheStepClosedIntoEachOtherWithTheLateralAdvan
     CHECK(impact2 >= 0 && relabel2 >= 0);
     for (int i = 0; i < nv; ++i) {
       DOUBLES_EQUAL(g1[static_cast<size_t>(impact1 + i)], g2[static_cast<size_t>(impact2 + i)], 0.0);
+    }
+    for (int i = 0; i < relabel_rows; ++i) {
       // Row 1 (base y): b0_y + e_end,y − v_y,e T_e; step A's v_y,e = +v_y, step B's −v_y.
       const double advance = i == 1 ? (c == 0 ? -kVy_mps : kVy_mps) * T : 0.0;
       DOUBLES_EQUAL(g1[static_cast<size_t>(relabel1 + i)] + advance, g2[static_cast<size_t>(relabel2 + i)], 1e-15);
@@ -118,4 +125,55 @@ TEST(GaitProblemPair, ExtractsAndWarmStartsEachStepFromItsOwnBlock) {
     DOUBLES_EQUAL(b.z[static_cast<size_t>(i)], other.nlp().x0[static_cast<size_t>(i)], 0.0);
     DOUBLES_EQUAL(a.z[static_cast<size_t>(i)], other.nlp().x0[static_cast<size_t>(pair.steps[1].first_var + i)], 0.0);
   }
+}
+
+// LICQ by construction: rows that say what others already say make the active constraints'
+// gradients dependent at every point where they hold, and IPOPT's last iterations then crawl on
+// the multipliers' freedom (measured: 48 → 36 iterations on the simple model, full 52–78 → 39–46,
+// when the three below were removed). Found with `gait-opt --rank`; these pin them down.
+TEST_GROUP(GaitProblemRows){};
+
+// At the optimum of the small grid, one step and the pair: before, the simple model's linear loop
+// closures (carried from leg to leg by the relabelling twice) and the pelvis bounds at DS start
+// (repeating those of SS end through the relabelling) were dependent here (`gait-opt --rank
+// --ds 2 --ss 2`: 3 and 2 dependent).
+TEST(GaitProblemRows, ActiveConstraintsAtTheOptimumAreIndependent) {
+  test_support::ScopedAllowEigenHeap allow;
+  gaits::opt::SolverOptions options;
+  options.print_level = 0;
+  for (const double vy_mps : {0.0, kVy_mps}) {
+    GaitSettings st = small_grid(vy_mps);
+    st.vx_mps = 0.0;
+    GaitProblem<CassieModelKind::kSimple> p(st);
+    const gaits::opt::SolveResult sol = gaits::opt::solve_with_ipopt(p.nlp(), options);
+    CHECK_TEXT(sol.optimal, sol.status.c_str());
+    const gaits::opt::ActiveRankReport r = gaits::opt::active_constraint_rank(p.nlp(), sol.z, 1e-6, 1e-9);
+    CHECK(r.num_active > 0);
+    if (!r.dependent.empty()) gaits::opt::print_active_rank(r, 5);
+    CHECK_TEXT(r.dependent.empty(), r.dependent.empty() ? "" : r.dependent.front().c_str());
+  }
+}
+
+// The lift (DS end): the trailing sole's whole wrench is fixed at zero and its friction rows are
+// absent (with f_z = 0 they were four pairs of opposite active inequalities); the landing sole's
+// height has no lower bound at the last SS node (the next DS's start row sets it to 0).
+TEST(GaitProblemRows, TheLiftAndTheLandingAreEachSaidOnce) {
+  test_support::ScopedAllowEigenHeap allow;
+  const GaitSettings st = small_grid(0.0);
+  GaitProblem<CassieModelKind::kSimple> p(st);
+  const gaits::opt::BlockNlp& nlp = p.nlp();
+  const gaits::opt::NodeVars& lift = p.steps[0].ds_nodes.back();
+  for (int c = 5; c < 10; ++c) {
+    DOUBLES_EQUAL(0.0, nlp.x_lo[static_cast<size_t>(lift.lambda + c)], 0.0);
+    DOUBLES_EQUAL(0.0, nlp.x_hi[static_cast<size_t>(lift.lambda + c)], 0.0);
+  }
+  const std::string last_ds = "ds k" + std::to_string(st.ds_intervals);
+  CHECK(first_row(nlp, "friction " + last_ds + " left") >= 0);
+  LONGS_EQUAL(-1, first_row(nlp, "friction " + last_ds + " right"));
+  CHECK(first_row(nlp, "friction ds k0 right") >= 0);
+  const int landing = first_row(nlp, "swing k" + std::to_string(st.ss_intervals));
+  const int lift_off = first_row(nlp, "swing k0");
+  CHECK(landing >= 0 && lift_off >= 0);
+  CHECK(nlp.g_lo[static_cast<size_t>(landing)] < -1e19);
+  DOUBLES_EQUAL(0.0, nlp.g_lo[static_cast<size_t>(lift_off)], 0.0);
 }

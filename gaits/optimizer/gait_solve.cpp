@@ -12,7 +12,7 @@ namespace {
 struct PolishedResult : SolveResult {
   std::string hessian;
 };
-constexpr int kMaxGaussNewtonIterations = 400;
+constexpr int kMaxGaussNewtonIterations = 100;
 PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options) {
   const bool polish = options.hessian == HessianModel::kGaussNewton && options.max_iter > 0;
   SolverOptions first = options;
@@ -21,7 +21,12 @@ PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options) {
     first.acceptable_obj_change_tol = 1e-8;
     first.acceptable_iter = 10;
     // Measured (simple model, v_x 0.6, v_y ±0.1, warm from v_y = 0): 3000 Gauss-Newton iterations
-    // (478 s) without reaching the acceptable level, then the exact Hessian was optimal in 6.
+    // (478 s) without reaching the acceptable level, then the exact Hessian was optimal in 6. Its
+    // Gauss-Newton stage is on the optimum's cost by iteration ~50 and then wanders (constraint
+    // violation 1e-5 … 2e-3): with the cap at 400, 403 iterations / 80 s (`gait-opt --model
+    // simple --vx 0.6 --vy 0.1`); at 100, 103 / 13.3 s to the same cost (2e-6). Every other
+    // Gauss-Newton solve measured ends before 100 (the longest, the simple model on the full grid
+    // that seeds the full table: 111 before, now 100 + 6 exact).
     first.max_iter = std::min(options.max_iter, kMaxGaussNewtonIterations);
   }
   PolishedResult r;

@@ -1,10 +1,26 @@
 #!/usr/bin/env bash
 # `make gaits`: regenerates the baked gait tables with the optimizer (host-only, IPOPT), then
-# rebuilds and runs the independent checker against the new tables. A solve that does not reach
-# IPOPT's optimal status writes nothing (gait-opt / gait-library exit non-zero), so the checked-in
-# tables are only ever replaced by optimal ones. Review `git diff gaits/` before committing.
+# rebuilds and runs the independent checker against the new tables. The tables change together
+# or not at all: if a solve does not reach IPOPT's optimal status (gait-opt / gait-library exit
+# non-zero) or the checker rejects a new table, all of them are put back as they were (and the
+# checker rebuilt against them), the rejected ones kept in build/gaits-rejected/ to inspect.
+# Review `git diff gaits/` before committing.
 set -euo pipefail
 bin=build/host
+tables=(gaits/gait_table_stepping_full.cpp gaits/gait_table_stepping_simple.cpp gaits/gait_library_table.cpp)
+backup=$(mktemp -d)
+cp "${tables[@]}" "$backup/"
+restore_tables() {
+  local status=$?
+  trap - ERR
+  mkdir -p build/gaits-rejected
+  cp "${tables[@]}" build/gaits-rejected/
+  for t in "${tables[@]}"; do cp "$backup/$(basename "$t")" "$t"; done
+  make --no-print-directory -s "$bin/gait-check" || true
+  echo "make gaits: failed (exit $status): the previous tables are restored; the rejected ones are in build/gaits-rejected/" >&2
+  exit "$status"
+}
+trap restore_tables ERR
 # The full model seeded by the simple model's solution on the full model's grid. The NLP has two
 # local optima (cost 24.87 or 29.63, T_ds 0.03 or 0.08 s; the second's table fails the checker);
 # cold from the standing guess the initial T_ds picks the basin (a quarter into its range: 24.87),
@@ -16,3 +32,4 @@ bin=build/host
   --stepping-table gaits/gait_table_stepping_simple.cpp kGaitSteppingSimple
 make --no-print-directory -s "$bin/gait-check"
 "$bin/gait-check"
+rm -r "$backup"

@@ -362,8 +362,8 @@ void GaitProblem<kKind>::build() {
       }
     }
     // Lift (DS end): the trailing (right) sole's whole wrench is zero, not only its f_z. With f_z = 0
-    // its friction, ZMP and torsion rows say the same (|f_x| ≤ μ·0, ...), but as four pairs of
-    // opposite active inequalities, whose gradients are dependent: LICQ fails at every optimum
+    // its friction, ZMP and torsion rows would say the same (|f_x| ≤ μ·0, ...), but as four pairs
+    // of opposite active inequalities with dependent gradients: LICQ failed at every optimum
     // (`gait-opt --rank`), and IPOPT's last iterations crawled on the multipliers' freedom. Those
     // rows are not added at this node (build_step).
     for (int c = 5; c < 10; ++c) n.x_lo[S.ds_nodes.back().lambda + c] = n.x_hi[S.ds_nodes.back().lambda + c] = 0.0;

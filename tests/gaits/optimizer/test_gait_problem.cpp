@@ -2,7 +2,9 @@
 // NLP it is built from: at z = [z₁, z₁] (both steps the same point z₁ of the one-step NLP) every
 // row of the pair equals the one-step row it copies, except the base-y relabelling rows, which
 // differ by each step's frame advance ∓v_y T exactly (closed form), and the lateral gauge, which
-// holds. Also the per-step extract / warm-start round trip. No solve: structure only.
+// holds. Also the per-step extract / warm-start round trip (no solve: structure only), and that
+// the NLP states each fact once (GaitProblemRows: the active constraints' gradients at small-grid
+// optima are independent, LICQ).
 #include <cmath>
 #include <random>
 #include <string>

@@ -4,7 +4,9 @@
 #     on a small instance of each model (DS 2, SS 3 intervals), at the initial point;
 #  2. determinism: each model's stepping gait solved twice from a cold start (≈ 4 s and ≈ 15–20 s
 #     with the Gauss-Newton Hessian), fingerprints of the solution vectors (FNV-1a of the doubles'
-#     bytes) must be identical and the status optimal.
+#     bytes) must be identical and the status optimal;
+#  3. LICQ at the simple model's optimum: `--rank` on the first of those solves finds no dependent
+#     active constraint (the full model's QR, 4.7k × 4.6k dense, would take minutes).
 set -uo pipefail
 opt=$(realpath "${1:-build/host/gait-opt}")
 passed=0
@@ -29,9 +31,12 @@ for model in simple full; do
   check "derivative checker, $model model (DS 2, SS 3)" $ok
 done
 
-for run in 1 2; do "$opt" --model simple --quiet > "solve_$run.log" 2>&1 & done
+for run in 1 2; do "$opt" --model simple --quiet $([ $run = 1 ] && echo --rank) > "solve_$run.log" 2>&1 & done
 wait
 for run in 1 2; do tail -n 1 "solve_$run.log"; done
+grep -E "^active constraints" solve_1.log
+grep -qE "^active constraints: [0-9]+ \(variables [0-9]+\), numerical rank [0-9]+: 0 dependent$" solve_1.log
+check "simple model's active constraints at the optimum are independent (LICQ)" $?
 f1=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_1.log)
 f2=$(sed -nE 's/.*Solve_Succeeded.*solution ([0-9a-f]+)$/\1/p' solve_2.log)
 [ -n "$f1" ] && [ "$f1" = "$f2" ]

@@ -361,14 +361,6 @@ void GaitProblem<kKind>::build() {
         n.x_hi[S.ds_nodes[0].x + i] = kInf;
       }
     }
-    // Lift (DS end): the trailing (right) sole's whole wrench is zero, not only its f_z. With f_z = 0
-    // its friction, ZMP and torsion rows would say the same (|f_x| ≤ μ·0, ...), but as four pairs
-    // of opposite active inequalities with dependent gradients: LICQ failed at every optimum
-    // (`gait-opt --rank`), and IPOPT's last iterations crawled on the multipliers' freedom. Those
-    // rows are not added at this node (build_step).
-    for (int c = 5; c < 10; ++c) n.x_lo[S.ds_nodes.back().lambda + c] = n.x_hi[S.ds_nodes.back().lambda + c] = 0.0;
-    for (int c = 5; c < 10; ++c) n.x0[S.ds_nodes.back().lambda + c] = 0.0;
-    n.x0[S.ds_nodes.back().lambda + 2] = weight_N;
 
     S.alpha_ds = n.add_vars(kDsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
     S.alpha_ss = n.add_vars(kSsOutputs * kBezierCoefficients, -kInf, kInf, 0.0);
@@ -403,8 +395,18 @@ void GaitProblem<kKind>::build() {
       node_rows(v, DynamicsFunctor<kKind, CassieDomain::kDoubleSupport>{&gm_},
                 OutputDynamicsFunctor<kKind, false>{&gm_, st.kp, st.kd}, nc_ds, kDsOutputs, S.alpha_ds, S.t_ds, s, "ds",
                 k_label);
-      if (k < st.ds_intervals) friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
       n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
+      if (k < st.ds_intervals) {
+        friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
+      } else {
+        // Lift (DS end): the trailing (right) sole's whole wrench is zero, not only its f_z, and it
+        // has no friction rows. With f_z = 0 its friction, ZMP and torsion rows would say the same
+        // (|f_x| ≤ μ·0, ...), but as four pairs of opposite active inequalities with dependent
+        // gradients: LICQ failed at every optimum (`gait-opt --rank`), and IPOPT's last iterations
+        // crawled on the multipliers' freedom. The left sole starts with the whole weight.
+        for (int c = 5; c < 10; ++c) n.x_lo[v.lambda + c] = n.x_hi[v.lambda + c] = n.x0[v.lambda + c] = 0.0;
+        n.x0[v.lambda + 2] = weight_N;
+      }
       if (k == 0) {
         const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
         n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;

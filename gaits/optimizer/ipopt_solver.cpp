@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include "gaits/optimizer/active_rank.hpp"
 
@@ -241,9 +242,15 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   opt.SetStringValue("linear_solver", "mumps");
   opt.SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
   opt.SetIntegerValue("mumps_mem_percent", 50);
+  opt.SetIntegerValue("mumps_permuting_scaling", o.mumps_permuting_scaling < 0 ? 7 : o.mumps_permuting_scaling);
   opt.SetStringValue("hessian_approximation", o.hessian == HessianModel::kLbfgs ? "limited-memory" : "exact");
   opt.SetIntegerValue("limited_memory_max_history", o.lbfgs_history);
   opt.SetStringValue("mu_strategy", "adaptive");
+  // Adaptive μ without its fall-back to monotone mode, and no least-squares estimate of the
+  // initial constraint multipliers (they start at 0). Measured (docs/gaits.md, bound_push probes):
+  // simple 34–36 → 28–29 iterations, full 39–46 → 42–47, the library 35 → 22 s, same optima.
+  opt.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
+  opt.SetNumericValue("constr_mult_init_max", 0.0);
   if (o.user_scaling) opt.SetStringValue("nlp_scaling_method", "user-scaling");
   opt.SetStringValue("fixed_variable_treatment", "make_parameter");
   // IPOPT relaxes every bound by bound_relax_factor (1e-8) × max(1, |bound|) and by default projects
@@ -296,6 +303,12 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   // this NLP (IPOPT 1.90 vs 1.97 s over the full model's first 30 iterations). SCOTCH reads the
   // variable when it orders, i.e. inside OptimizeTNLP.
   setenv("SCOTCH_PTHREAD_NUMBER", "1", 1);
+  // MUMPS allocates its factor workspace (≈ 7 MB on the simple model) for every factorisation and
+  // frees it after. Above glibc's mmap threshold each is a fresh mapping whose pages fault in as
+  // the fronts are cleared (4 % of the simple solve's samples in perf); below it, with no trimming,
+  // the heap keeps them. The threshold's maximum is 32 MiB (64-bit glibc).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   reset_scotch_random_state();
   const auto t0 = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(tnlp);

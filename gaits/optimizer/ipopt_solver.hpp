@@ -37,6 +37,12 @@ struct SolverOptions {
   // PORD 212. Debian's sequential MUMPS has no METIS. SCOTCH runs single-threaded (solve_with_ipopt
   // sets SCOTCH_PTHREAD_NUMBER=1), which makes it deterministic.
   int mumps_pivot_order = 3;
+  // MUMPS's maximum-weight matching before the ordering (ICNTL(6), IPOPT's
+  // mumps_permuting_scaling): −1 is the model's own choice (solve_gait_steps), measured per model
+  // (docs/gaits.md): 0 (none) for the simple model, whose KKT factorises a fifth faster without it
+  // (same 28–29 iterations under the bound_push probes); IPOPT's default 7 (automatic) for the full
+  // model, whose iterations spread from 42–47 to 43–89 without it.
+  int mumps_permuting_scaling = -1;
   bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker
   double derivative_test_tol = 1e-4;

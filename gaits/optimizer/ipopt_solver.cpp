@@ -246,9 +246,13 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   opt.SetStringValue("hessian_approximation", o.hessian == HessianModel::kLbfgs ? "limited-memory" : "exact");
   opt.SetIntegerValue("limited_memory_max_history", o.lbfgs_history);
   opt.SetStringValue("mu_strategy", "adaptive");
-  // Adaptive μ without its fall-back to monotone mode, and no least-squares estimate of the
-  // initial constraint multipliers (they start at 0). Measured (docs/gaits.md, bound_push probes):
-  // simple 34–36 → 28–29 iterations, full 39–46 → 42–47, the library 35 → 22 s, same optima.
+  // Adaptive μ by Mehrotra's probing heuristic with the affine-scaling corrector, without the
+  // fall-back to monotone mode, and no least-squares estimate of the initial constraint
+  // multipliers (they start at 0). Measured (docs/gaits.md, cold solves under the bound_push
+  // probes): simple 34–36 → 25–29 iterations, full 39–46 → 42–50, the seeded full solve's seed
+  // 108 → 72, the library 35 → 19 s; same optima.
+  opt.SetStringValue("mu_oracle", "probing");
+  opt.SetStringValue("corrector_type", "affine");
   opt.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
   opt.SetNumericValue("constr_mult_init_max", 0.0);
   if (o.user_scaling) opt.SetStringValue("nlp_scaling_method", "user-scaling");

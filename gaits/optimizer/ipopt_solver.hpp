@@ -1,7 +1,8 @@
 #pragma once
 // IPOPT on a BlockNlp (host-only). Settings measured on this NLP (docs/gaits.md): MUMPS with a
-// single-threaded SCOTCH ordering (deterministic), mumps_mem_percent 50, user scaling, and the
-// Hessian model of the step (HessianModel below, Gauss-Newton by default).
+// single-threaded SCOTCH ordering (deterministic), mumps_mem_percent 50, the matching per model,
+// user scaling, adaptive μ by the probing oracle with the affine corrector, and the Hessian model
+// of the step (HessianModel below, Gauss-Newton by default).
 #include <string>
 #include <vector>
 

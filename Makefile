@@ -258,7 +258,8 @@ target-run: $(TARGET_ELF)
 .PHONY: test test-build
 test-build: $(host_TEST_BINS) $(asan_TEST_BINS)
 test: test-build $(BUILD)/host/gait-opt
-	@tools/run_tests.sh $(host_TEST_BINS) $(asan_TEST_BINS) tools/gait_selftest.sh
+	@tools/run_tests.sh $(filter-out %/sim_tests,$(host_TEST_BINS) $(asan_TEST_BINS)) tools/gait_selftest.sh \
+	  --alone $(filter %/sim_tests,$(host_TEST_BINS) $(asan_TEST_BINS))
 
 .PHONY: fuzz
 fuzz: | deps

@@ -1,7 +1,10 @@
 // The dynamics instantiated with Eigen's AutoDiffScalar (fixed-size derivative vectors): the
 // forward-mode derivatives of h(q, v) and of the constrained forward dynamics q̈(q, v, u), λ(q, v, u)
-// agree with central finite differences of the double instantiation, and chunked seeding gives the
-// same Jacobian whatever the chunk size.
+// agree with central finite differences of the double instantiation. The chunked seeding is
+// checked against the differences with a chunk that divides the inputs unevenly in few and in many
+// chunks (full model: 55 inputs in chunks of 28, 28 + 27; simple model: 47 in chunks of 9, 5 × 9
+// + 2). (A separate check that two chunk sizes give the same Jacobian was a fourth instantiation of
+// the whole AD dynamics, a third of this file's compile time, for what these two already cover.)
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
@@ -161,30 +164,8 @@ TEST(CassieDynamicsAutoDiff, FullModelForwardDynamicsJacobianMatchesCentralFinit
 TEST(CassieDynamicsAutoDiff, SimpleModelForwardDynamicsJacobianMatchesCentralFiniteDifferences) {
   double worst_lambda = 0.0;
   const double worst_qdd =
-      check_forward_dynamics_jacobian<16, CassieModelKind::kSimple, CassieDomain::kSingleSupportRight>(5, worst_lambda);
+      check_forward_dynamics_jacobian<9, CassieModelKind::kSimple, CassieDomain::kSingleSupportRight>(5, worst_lambda);
   std::printf("\n[AD simple SS] worst relative error vs central FD: qdd %.3g, lambda %.3g\n", worst_qdd, worst_lambda);
   CHECK(worst_qdd < 1e-6);
   CHECK(worst_lambda < 1e-6);
-}
-
-TEST(CassieDynamicsAutoDiff, ChunkSizeDoesNotChangeTheJacobian) {
-  CassieFullModel model;
-  CHECK(make_cassie_full_model(model) == ModelStatus::kOk);
-  const CassieConstraintGeometry geometry = make_cassie_constraint_geometry();
-  static CassieDynamicsJacobianWorkspace<28, CassieModelKind::kFull, CassieDomain::kDoubleSupport> ws28;
-  static CassieDynamicsJacobianWorkspace<9, CassieModelKind::kFull, CassieDomain::kDoubleSupport> ws9;
-  std::mt19937 rng(6);
-  Eigen::Matrix<double, 23, 1> q;
-  Eigen::Matrix<double, 22, 1> v, qdd28, qdd9;
-  dynamics_test::random_cassie_state<CassieModelKind::kFull>(rng, q, v);
-  const Eigen::Matrix<double, 10, 1> u = Eigen::Matrix<double, 10, 1>::Constant(5.0);
-  Eigen::Matrix<double, 12, 1> l28, l9;
-  static Eigen::Matrix<double, 22, 55> d28, d9;
-  static Eigen::Matrix<double, 12, 55> dl28, dl9;
-  CHECK((cassie_forward_dynamics_jacobian<28, CassieModelKind::kFull, CassieDomain::kDoubleSupport>(
-             model, geometry, cassie::kSpringsMujoco, q, v, u, qdd28, l28, d28, dl28, ws28) == CassieDynamicsStatus::kOk));
-  CHECK((cassie_forward_dynamics_jacobian<9, CassieModelKind::kFull, CassieDomain::kDoubleSupport>(
-             model, geometry, cassie::kSpringsMujoco, q, v, u, qdd9, l9, d9, dl9, ws9) == CassieDynamicsStatus::kOk));
-  CHECK((d28 - d9).cwiseAbs().maxCoeff() < 1e-9 * std::fmax(1.0, d28.cwiseAbs().maxCoeff()));
-  CHECK((dl28 - dl9).cwiseAbs().maxCoeff() < 1e-9 * std::fmax(1.0, dl28.cwiseAbs().maxCoeff()));
 }

@@ -5,8 +5,8 @@
 #
 #   tools/run_tests.sh BIN... [--alone BIN...]
 # The binaries are independent, so those before `--alone` run TEST_JOBS at a time (default: the
-# number of cores; the CI machine has 2): there the suites took 68 s one after the other, the
-# sanitized unit_tests alone 28 s. Those after it run one at a time once the others are done:
+# number of cores; the CI machine has 2): `make test` on a built tree ran them in 77 s one after
+# the other, in 51 s two at a time. Those after it run one at a time once the others are done:
 # the UDP loopback suites (sim_tests) spawn a simulator and a firmware that keep real-time
 # deadlines, and must not share the cores with another suite. Each binary's output is buffered
 # and shown whole, in the order given.

@@ -53,8 +53,10 @@ template <CassieModelKind kKind>
 std::vector<GaitSolution> solve_model(const GaitSettings& settings, const SolverOptions& options,
                                       const std::vector<const GaitSolution*>& warm) {
   GaitProblem<kKind> problem(settings);
-  SolverOptions own_options = options;
-  if (own_options.mumps_permuting_scaling < 0) own_options.mumps_permuting_scaling = kKind == CassieModelKind::kSimple ? 0 : 7;
+  SolverOptions own_options = options;  // the model's MUMPS matching (SolverOptions::mumps_permuting_scaling)
+  if (kKind == CassieModelKind::kSimple && own_options.mumps_permuting_scaling < 0) {
+    own_options.mumps_permuting_scaling = 0;
+  }
   const int n_steps = static_cast<int>(problem.steps.size());
   for (int i = 0; i < n_steps && i < static_cast<int>(warm.size()); ++i) {
     if (warm[static_cast<size_t>(i)] != nullptr) problem.warm_start(*warm[static_cast<size_t>(i)], i);

@@ -242,7 +242,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   opt.SetStringValue("linear_solver", "mumps");
   opt.SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
   opt.SetIntegerValue("mumps_mem_percent", 50);
-  opt.SetIntegerValue("mumps_permuting_scaling", o.mumps_permuting_scaling < 0 ? 7 : o.mumps_permuting_scaling);
+  if (o.mumps_permuting_scaling >= 0) opt.SetIntegerValue("mumps_permuting_scaling", o.mumps_permuting_scaling);
   opt.SetStringValue("hessian_approximation", o.hessian == HessianModel::kLbfgs ? "limited-memory" : "exact");
   opt.SetIntegerValue("limited_memory_max_history", o.lbfgs_history);
   opt.SetStringValue("mu_strategy", "adaptive");

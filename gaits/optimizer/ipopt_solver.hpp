@@ -39,10 +39,11 @@ struct SolverOptions {
   // sets SCOTCH_PTHREAD_NUMBER=1), which makes it deterministic.
   int mumps_pivot_order = 3;
   // MUMPS's maximum-weight matching before the ordering (ICNTL(6), IPOPT's
-  // mumps_permuting_scaling): −1 is the model's own choice (solve_gait_steps), measured per model
-  // (docs/gaits.md): 0 (none) for the simple model, whose KKT factorises a fifth faster without it
-  // (same 28–29 iterations under the bound_push probes); IPOPT's default 7 (automatic) for the full
-  // model, whose iterations spread from 42–47 to 43–89 without it.
+  // mumps_permuting_scaling); −1: the model's own choice (solve_gait_steps), measured per model
+  // (docs/gaits.md): 0 (none) for the simple model, whose solve's IPOPT time is a fifth shorter
+  // without it (0.58 against 0.73 s, 25 iterations either way); IPOPT's default (7, automatic)
+  // for the full model, whose cold solves under the bound_push probes took 46–85 iterations
+  // without it against 42–50 with it.
   int mumps_permuting_scaling = -1;
   bool user_scaling = true;   // BlockNlp::var_scale / row_scale instead of gradient-based scaling
   bool derivative_test = false;  // IPOPT's first- and second-order derivative checker

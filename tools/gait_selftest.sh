@@ -2,8 +2,8 @@
 # The gait optimizer's self-tests, in the test runner's protocol (last line "TEST-COUNTS p f"):
 #  1. IPOPT's derivative checker (first order: our AD Jacobian against IPOPT's finite differences)
 #     on a small instance of each model (DS 2, SS 3 intervals), at the initial point;
-#  2. determinism: each model's stepping gait solved twice from a cold start (≈ 4 s and ≈ 15–20 s
-#     with the Gauss-Newton Hessian), fingerprints of the solution vectors (FNV-1a of the doubles'
+#  2. determinism: each model's stepping gait solved twice from a cold start (≈ 1 s and ≈ 6 s
+#     with the Gauss-Newton Hessian, 2026-12-17), fingerprints of the solution vectors (FNV-1a of the doubles'
 #     bytes) must be identical and the status optimal;
 #  3. LICQ at the simple model's optimum: `--rank` on the first of those solves finds no dependent
 #     active constraint (the full model's QR, 4.7k × 4.6k dense, would take minutes).

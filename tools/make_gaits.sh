@@ -17,6 +17,7 @@ restore_tables() {
   cp "${tables[@]}" build/gaits-rejected/
   for t in "${tables[@]}"; do cp "$backup/$(basename "$t")" "$t"; done
   make --no-print-directory -s "$bin/gait-check" || true
+  rm -r "$backup"
   echo "make gaits: failed (exit $status): the previous tables are restored; the rejected ones are in build/gaits-rejected/" >&2
   exit "$status"
 }

@@ -24,6 +24,7 @@ estimation::EkfState g_ekf;
 estimation::EkfWorkspace g_workspace;
 cassie::ContactClassifierState g_contact[2];
 uint32_t g_last_frame_time_us = 0;
+uint32_t g_runs_without_contact = 0;
 EstimatorStats g_stats;
 
 // The frame's drive/joint samples of one leg in the estimator's order.
@@ -87,6 +88,7 @@ void estimator_reset() {
   g_ekf = estimation::EkfState{};
   for (cassie::ContactClassifierState& c : g_contact) cassie::contact_classifier_reset(&c);
   g_last_frame_time_us = 0;
+  g_runs_without_contact = 0;
 }
 
 const EstimatorStats& estimator_stats() { return g_stats; }
@@ -137,6 +139,19 @@ EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc
   }
   g_stats.gated_legs += g_ekf.counters.gated_legs - gated_before;
   g_stats.constrained_updates += g_ekf.counters.constrained_updates - constrained_before;
+  g_runs_without_contact = measurements[0].in_contact || measurements[1].in_contact ? 0 : g_runs_without_contact + 1;
+  if (status == estimation::EkfStatus::kDiverged && g_runs_without_contact >= kNoContactRuns) {
+    // Without contacts only a non-finite state is a divergence (EstimatorResult::kNoContactReset).
+    estimation::EkfConfig finite_only = kEkfConfig;
+    finite_only.divergence_position_std_m = finite_only.divergence_velocity_std_m_s =
+        finite_only.divergence_rotation_std_rad = HUGE_VAL;
+    if (!estimation::ekf_diverged(finite_only, g_ekf)) {
+      ++g_stats.no_contact_resets;
+      estimator_reset();  // re-initialised from the next frame
+      out.valid = false;
+      return EstimatorResult::kNoContactReset;
+    }
+  }
   if (status == estimation::EkfStatus::kDiverged) {
     ++g_stats.divergences;
     estimator_reset();  // re-initialised from the next frame

@@ -41,9 +41,17 @@ struct EstimatorStats {
   uint32_t divergences = 0;
   uint32_t heel_spring_failures = 0;
   uint32_t grf_failures = 0;
+  uint32_t no_contact_resets = 0;  // covariance limit reached without contacts: re-initialised, no fault
 };
 
-enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged };
+// kNoContactReset: no leg in contact for kNoContactRuns or more (a held or lifted robot), and
+// the filter's covariance passed its divergence limits with a finite state. Without contacts
+// only the IMU drives the filter, so position, velocity and (through the unobserved gyro bias)
+// heading and tilt are expected to grow uncertain without bound: that is the filter being honest,
+// not a divergence. The filter is re-initialised from the IMU's attitude on the next run and no
+// fault is raised. A non-finite state is a divergence with or without contacts.
+enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged, kNoContactReset };
+constexpr uint32_t kNoContactRuns = 250;  // 0.5 s at 500 Hz (jpreher: reset after 0.5 s without contact)
 
 void estimator_reset();
 // One run. kDiverged: the filter was reset and the caller must raise Fault::kEstimatorDivergence.

@@ -31,29 +31,96 @@ ImuAccumulator g_imu_since_estimate;
 hal::CommandFrame g_command;
 
 // Sensor input: accept the newest frame if it is plausible, otherwise keep the last valid one;
-// escalate to kSensorStale when no valid frame arrived for stale_limit_ticks.
+// escalate to kSensorStale when no valid frame arrived for stale_limit_ticks (once the link has
+// been up: before its first frame the firmware waits, with zero torque, for as long as it takes).
+// Then what the robot says about itself (radio, calibration, drives, diagnostics, e-stop, SB):
+// each condition is raised once per episode (at its onset) and, while present, keeps kStartup
+// from promoting to kRun.
+FrameCheck classify_incoming(const FirmwareConfig& config) {
+  FrameCheck check = validate_sensor_frame(g_incoming, config.validation);
+  if (check == FrameCheck::kValid && g_have_valid_frame) {
+    check = check_encoder_continuity(g_latest_valid, g_incoming, config.validation);
+  }
+  return check;
+}
+
+void count_rejection(FrameCheck check) {
+  ++g_input.frames_rejected;
+  switch (check) {
+    case FrameCheck::kNonFinite: ++g_input.rejected_non_finite; break;
+    case FrameCheck::kImuOutOfRange:
+    case FrameCheck::kImuNotReady: ++g_input.rejected_imu; break;
+    case FrameCheck::kEncoderJump: ++g_input.rejected_encoder_jump; break;
+    case FrameCheck::kAuxOutOfRange: ++g_input.rejected_aux; break;
+    default: ++g_input.rejected_out_of_range; break;
+  }
+  supervisor_raise(g_supervisor, Fault::kSensorInvalid);
+}
+
+// Frozen frames: returns false (frame not used) once the frozen limit is reached.
+bool frame_is_fresh(const FirmwareConfig& config) {
+  if (!g_have_valid_frame) return true;
+  const bool identical = same_measurements(g_latest_valid, g_incoming);
+  const bool counter_stuck = g_incoming.has_link_counter && g_latest_valid.has_link_counter &&
+                             g_incoming.link_counter == g_latest_valid.link_counter;
+  g_input.consecutive_identical = identical ? g_input.consecutive_identical + 1 : 0;
+  g_input.consecutive_counter_stuck = counter_stuck ? g_input.consecutive_counter_stuck + 1 : 0;
+  const bool frozen = g_input.consecutive_identical >= config.validation.frozen_identical_frames ||
+                      g_input.consecutive_counter_stuck >= config.validation.frozen_counter_frames;
+  if (!frozen) return true;
+  if (g_input.consecutive_identical == config.validation.frozen_identical_frames ||
+      g_input.consecutive_counter_stuck == config.validation.frozen_counter_frames) {
+    supervisor_raise(g_supervisor, Fault::kSensorFrozen);
+  }
+  ++g_input.rejected_frozen;
+  ++g_input.frames_rejected;
+  return false;
+}
+
+// Raises `fault` on the rising edge of `flag` in the robot status mask.
+void raise_on_onset(uint8_t now, uint8_t before, uint8_t flag, Fault fault) {
+  if ((now & flag) != 0 && (before & flag) == 0) supervisor_raise(g_supervisor, fault);
+}
+
+// The robot's own status and the operator's switches, on an accepted frame. Returns whether the
+// robot may be commanded.
+bool robot_ready(const FirmwareConfig& config) {
+  const hal::SensorFrame& f = g_latest_valid;
+  const uint8_t status = robot_status(f);
+  const uint8_t before = g_input.robot_status;
+  g_input.robot_status = status;
+  raise_on_onset(status, before, kStatusRadioLost, Fault::kRadioLost);
+  raise_on_onset(status, before, kStatusNotCalibrated, Fault::kNotCalibrated);
+  raise_on_onset(status, before, kStatusDriveFault, Fault::kDriveFault);
+  raise_on_onset(status, before, kStatusDiagnostic, Fault::kRobotDiagnostic);
+
+  // The e-stop is raised once per engagement (its response latches once torque was commanded).
+  // As strict as the robot's own layer, which cuts torque whenever SA < 1: SA counts even with the
+  // radio reported lost (its last value is all there is; a lost radio is a fault of its own).
+  const bool engaged = !(f.radio.channel[8] >= config.estop_threshold);
+  if (engaged && !g_estop_engaged) supervisor_raise(g_supervisor, Fault::kEStop);
+  g_estop_engaged = engaged;
+
+  if ((status & kStatusRadioLost) == 0) {
+    supervisor_mode_switch(g_supervisor, decode_mode_switch(f.radio.channel[9]));
+  }
+  return status == 0 && !engaged && g_supervisor.mode_switch != ModeSwitch::kNull;
+}
+
 void sensor_input_task() {
   const FirmwareConfig& config = firmware_config();
   bool accepted = false;
   const hal::Status status = hal::read_sensors(g_incoming);
   if (status == hal::Status::kOk) {
-    const FrameCheck check = validate_sensor_frame(g_incoming, config.validation);
-    if (check == FrameCheck::kValid) {
+    const FrameCheck check = classify_incoming(config);
+    if (check != FrameCheck::kValid) {
+      count_rejection(check);
+    } else if (frame_is_fresh(config)) {
       g_latest_valid = g_incoming;
       g_have_valid_frame = true;
       imu_accumulate(g_imu_since_estimate, g_latest_valid.imu);
       accepted = true;
       ++g_input.frames_accepted;
-    } else {
-      ++g_input.frames_rejected;
-      if (check == FrameCheck::kNonFinite) {
-        ++g_input.rejected_non_finite;
-      } else if (check == FrameCheck::kImuOutOfRange || check == FrameCheck::kImuNotReady) {
-        ++g_input.rejected_imu;
-      } else {
-        ++g_input.rejected_out_of_range;
-      }
-      supervisor_raise(g_supervisor, Fault::kSensorInvalid);
     }
   } else {
     ++g_input.ticks_without_frame;
@@ -62,22 +129,20 @@ void sensor_input_task() {
 
   if (accepted) {
     g_input.consecutive_ticks_stale = 0;
+  } else if (!g_have_valid_frame) {
+    ++g_input.ticks_waiting_for_link;  // the robot has not spoken yet: nothing has gone stale
   } else if (++g_input.consecutive_ticks_stale == config.stale_limit_ticks) {
     supervisor_raise(g_supervisor, Fault::kSensorStale);
   }
-  supervisor_report_frame(g_supervisor, config.supervisor, accepted);
-
-  // The e-stop is raised once per engagement (its response latches), not once per frame.
-  if (accepted) {
-    const bool engaged = g_latest_valid.radio.signal_good && g_latest_valid.radio.channel[8] < config.estop_threshold;
-    if (engaged && !g_estop_engaged) supervisor_raise(g_supervisor, Fault::kEStop);
-    g_estop_engaged = engaged;
-  }
+  const bool ready = accepted && robot_ready(config);
+  if (accepted && !ready) ++g_input.frames_not_ready;
+  supervisor_report_frame(g_supervisor, config.supervisor, ready);
 }
 
 // Estimator (500 Hz): the contact-aided EKF on the newest valid frame (estimator_stage.hpp).
 void estimator_task() {
   if (!g_have_valid_frame) return;
+  // kNoContactReset (a held or lifted robot) is not a fault: estimator_stage.hpp.
   if (estimator_run(g_latest_valid, g_imu_since_estimate, g_estimate) == EstimatorResult::kDiverged) {
     supervisor_raise(g_supervisor, Fault::kEstimatorDivergence);
   }
@@ -117,7 +182,10 @@ constexpr TaskSpec kTasks[] = {
 };
 constexpr int kTaskCount = static_cast<int>(sizeof kTasks / sizeof kTasks[0]);
 
-Scheduler g_scheduler(kTasks, kTaskCount, firmware_config().scheduler, hal::task_clock_us, on_task_overrun_fault);
+// Tasks are timed with the task clock (hal.hpp): on a hosted backend, time the OS gave to other
+// processes is not a task overrun (a missed deadline shows as stale frames instead).
+constexpr ClockFunction kTaskClock = hal::task_clock_us;
+Scheduler g_scheduler(kTasks, kTaskCount, firmware_config().scheduler, kTaskClock, on_task_overrun_fault);
 
 }  // namespace
 
@@ -136,7 +204,7 @@ void firmware_init() {
   g_estop_engaged = false;
   g_latest_valid = hal::SensorFrame{};
   g_command = hal::CommandFrame{};
-  g_scheduler = Scheduler(kTasks, kTaskCount, firmware_config().scheduler, hal::now_us, on_task_overrun_fault);
+  g_scheduler = Scheduler(kTasks, kTaskCount, firmware_config().scheduler, kTaskClock, on_task_overrun_fault);
 }
 
 void firmware_tick() { g_scheduler.run_tick(); }

@@ -25,6 +25,15 @@ struct InputStats {
   uint32_t ticks_without_frame = 0;      // total
   uint32_t consecutive_ticks_stale = 0;  // since the last valid frame
   uint32_t backend_errors = 0;
+  // Added by issue 21.
+  uint32_t rejected_encoder_jump = 0;       // position step not explained by the velocities
+  uint32_t rejected_aux = 0;                // magnetometer / temperature / torque limit out of range
+  uint32_t rejected_frozen = 0;             // frames past the frozen limit (not used)
+  uint32_t consecutive_identical = 0;       // accepted frames identical to the previous one
+  uint32_t consecutive_counter_stuck = 0;   // frames whose robot packet counter did not advance
+  uint32_t ticks_waiting_for_link = 0;      // ticks before the first valid frame (not stale)
+  uint32_t frames_not_ready = 0;            // valid frames with a blocking robot status / e-stop / SB null
+  uint8_t robot_status = 0;                 // last RobotStatusFlag mask (sensor_validation.hpp)
 };
 
 struct OutputStats {

@@ -41,7 +41,7 @@ constexpr FirmwareConfig make_config() {
     c.validation.joint_position_rad[i] = joint_range(side, kEncoderJoints[i % 3]);
   }
   c.stale_limit_ticks = 20;  // 10 ms: the robot's own lost-link timeout (protocol facts §3)
-  c.estop_threshold = 0.5;   // SA reads 1 released, −1 engaged
+  c.estop_threshold = 1.0;   // SA reads 1 fully released; the robot cuts torque below 1 (facts §7)
   return c;
 }
 

@@ -14,7 +14,7 @@ struct FirmwareConfig {
   SensorValidationConfig validation;
   CommandGateConfig gate;
   uint32_t stale_limit_ticks;  // consecutive ticks without a valid frame before kSensorStale
-  double estop_threshold;      // radio SA channel below this = e-stop engaged
+  double estop_threshold;      // radio SA channel below this (or NaN) = e-stop engaged
 };
 
 const FirmwareConfig& firmware_config();

@@ -25,6 +25,33 @@ void supervisor_raise(SupervisorState& state, Fault fault) {
     case FaultResponse::kFaultStop:
       enter(state, Mode::kFaultStop);
       break;
+    case FaultResponse::kFaultStopOnceCommanded:
+      if (state.mode != Mode::kStartup) enter(state, Mode::kFaultStop);
+      break;
+  }
+}
+
+ModeSwitch decode_mode_switch(double sb) {
+  if (sb < -0.5) return ModeSwitch::kNull;
+  if (sb > 0.5) return ModeSwitch::kWalk;
+  return ModeSwitch::kStand;
+}
+
+void supervisor_mode_switch(SupervisorState& state, ModeSwitch position) {
+  state.mode_switch = position;
+  if (state.mode == Mode::kRun && position == ModeSwitch::kNull) {
+    ++state.operator_stops;
+    enter(state, Mode::kDamping);
+  }
+  if (state.mode != Mode::kDamping) {
+    state.reset_armed = false;
+    return;
+  }
+  if (position == ModeSwitch::kNull) {
+    state.reset_armed = true;
+  } else if (state.reset_armed) {
+    state.reset_armed = false;
+    if (supervisor_reset(state)) ++state.operator_resets;
   }
 }
 
@@ -42,6 +69,7 @@ void supervisor_report_frame(SupervisorState& state, const SupervisorConfig& con
 bool supervisor_reset(SupervisorState& state) {
   if (state.mode != Mode::kDamping) return false;
   state.consecutive_valid_frames = 0;
+  state.reset_armed = false;
   enter(state, Mode::kStartup);
   return true;
 }
@@ -64,6 +92,11 @@ const char* fault_name(Fault fault) {
     case Fault::kCommandInvalid: return "command_invalid";
     case Fault::kEstimatorDivergence: return "estimator_divergence";
     case Fault::kEStop: return "estop";
+    case Fault::kSensorFrozen: return "sensor_frozen";
+    case Fault::kRadioLost: return "radio_lost";
+    case Fault::kNotCalibrated: return "not_calibrated";
+    case Fault::kDriveFault: return "drive_fault";
+    case Fault::kRobotDiagnostic: return "robot_diagnostic";
     case Fault::kCount: break;
   }
   return "none";

@@ -63,6 +63,10 @@ struct SensorFrame {
   RadioSample radio;
   int16_t messages[kNumMessages] = {};  // Agility diagnostic codes
   bool is_calibrated = false;
+  // The robot's own packet counter (the UDP header's sequence number, 8-bit wrap) where the link
+  // has one; a counter that stops advancing means the robot re-sends an old frame.
+  uint8_t link_counter = 0;
+  bool has_link_counter = false;
 };
 
 }  // namespace hal

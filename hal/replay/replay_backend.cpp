@@ -7,6 +7,7 @@ namespace hal {
 namespace {
 replay::Options g_options;
 uint32_t g_now_us = 0;
+uint32_t g_task_us = 0;  // task_clock_us(): the caller's own execution time only
 uint32_t g_tick_start_us = 0;
 uint64_t g_tick = 0;        // ticks started (wait_next_tick calls)
 bool g_frame_taken = true;  // the current tick's frame has been read
@@ -19,6 +20,7 @@ namespace replay {
 void configure(const Options& options) {
   g_options = options;
   g_now_us = options.start_time_us;
+  g_task_us = options.start_time_us;
   g_tick_start_us = options.start_time_us;
   g_tick = 0;
   g_frame_taken = true;
@@ -26,7 +28,11 @@ void configure(const Options& options) {
   g_commands = 0;
   g_last_command = CommandFrame{};
 }
-void advance_us(uint32_t us) { g_now_us += us; }
+void advance_us(uint32_t us) {
+  g_now_us += us;
+  g_task_us += us;
+}
+void preempt_us(uint32_t us) { g_now_us += us; }
 uint64_t ticks_elapsed() { return g_tick; }
 uint32_t commands_written() { return g_commands; }
 const CommandFrame& last_command() { return g_last_command; }
@@ -51,7 +57,7 @@ void write_command(const CommandFrame& command) {
 }
 
 uint32_t now_us() { return g_now_us; }
-uint32_t task_clock_us() { return g_now_us; }
+uint32_t task_clock_us() { return g_task_us; }
 
 bool overruns_are_faults() { return true; }
 

@@ -24,7 +24,12 @@ struct Options {
 void configure(const Options& options);
 
 // Simulated execution time: the clock moves forward by `us` (as if the caller had been busy).
+// Both clocks move: now_us() and task_clock_us().
 void advance_us(uint32_t us);
+
+// Simulated preemption: only the wall clock now_us() moves, not task_clock_us() (as if the OS had
+// run another process for `us`). A scheduler timed with the wrong clock sees an overrun.
+void preempt_us(uint32_t us);
 
 uint64_t ticks_elapsed();
 uint32_t commands_written();

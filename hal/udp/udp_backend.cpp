@@ -192,6 +192,8 @@ Status read_sensors(SensorFrame& frame) {
   cassie_udp::to_sensor_frame(g_out, frame);
   frame.sequence = ++g_frame_sequence;
   frame.receive_time_us = g_frame_time_us;
+  frame.link_counter = g_header.seq_num_in_last;
+  frame.has_link_counter = true;
   return Status::kOk;
 }
 

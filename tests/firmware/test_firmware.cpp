@@ -14,13 +14,14 @@
 namespace {
 
 // What the scripted source does on a given tick.
-enum class Script { kGood, kNaN, kLost, kEStop, kSlowInput, kEncoderJump };
+enum class Script { kGood, kNaN, kLost, kEStop, kSlowInput, kEncoderJump, kPreempted };
 Script (*g_script)(uint64_t tick) = nullptr;
 double g_drive_velocity = 0.0;
 
 bool scripted_source(uint64_t tick, hal::SensorFrame& frame) {
   frame = test_support::standing_frame();
   for (hal::DriveSample& d : frame.drive) d.velocity_rad_s = g_drive_velocity;
+  frame.imu.a_I_m_s2[0] = 1e-4 * static_cast<double>(tick % 7);  // sensor noise: frames are never identical
   switch (g_script(tick)) {
     case Script::kGood: return true;
     case Script::kNaN: frame.imu.w_WI_I_rad_s[1] = std::numeric_limits<double>::quiet_NaN(); return true;
@@ -28,6 +29,7 @@ bool scripted_source(uint64_t tick, hal::SensorFrame& frame) {
     case Script::kEStop: frame.radio.channel[8] = -1.0; return true;
     case Script::kSlowInput: hal::replay::advance_us(400); return true;  // input task overruns
     case Script::kEncoderJump: frame.drive[3].position_rad = 3.0; return true;
+    case Script::kPreempted: hal::replay::preempt_us(3000); return true;  // the OS ran others for 3 ms
   }
   return true;
 }
@@ -140,4 +142,16 @@ TEST(Firmware, EStopIsRaisedOncePerEngagement) {
   g_script = [](uint64_t tick) { return tick >= 60 ? Script::kEStop : Script::kGood; };
   run_firmware(300);
   UNSIGNED_LONGS_EQUAL(1, faults(fw::Fault::kEStop));
+}
+
+// issue 21 item 3: the scheduler must time tasks with hal::task_clock_us, not hal::now_us. The
+// replay backend's preemption moves only the wall clock: with the wrong clock each 3 ms pause
+// would be a 3 ms "run" of the input task, three in a row escalate to DAMPING.
+TEST(Firmware, PreemptionIsNotATaskOverrun) {
+  g_script = [](uint64_t tick) { return tick >= 100 && tick < 110 ? Script::kPreempted : Script::kGood; };
+  run_firmware(200);
+  CHECK(mode() == fw::Mode::kRun);
+  UNSIGNED_LONGS_EQUAL(0, fw::firmware_scheduler().stats(0).overruns);
+  UNSIGNED_LONGS_EQUAL(0, faults(fw::Fault::kTaskOverrun));
+  CHECK(fw::firmware_scheduler().stats(0).worst_us < 3000);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Sensor frames for tests: a plausible frame of Cassie standing at the simulator's initial pose
-// (cassie_model_facts.md, "Initial configuration"), radio on with the e-stop released.
+// (cassie_model_facts.md, "Initial configuration"), radio on with the e-stop released and SB at
+// stand, drives enabled, calibrated, no diagnostic.
 #include "hal/sensor_frame.hpp"
 
 namespace test_support {
@@ -16,6 +17,11 @@ inline hal::SensorFrame standing_frame() {
   for (int i = 0; i < 3; ++i) {
     f.joint[i].position_rad = leg_joint[i];
     f.joint[3 + i].position_rad = leg_joint[i];
+  }
+  for (hal::DriveSample& d : f.drive) {
+    d.status_word = 0x0637;  // CiA 402 operation enabled, as the simulator and a healthy robot report
+    d.temperature_C = 30.0;
+    d.torque_limit_Nm = 140.63;
   }
   f.imu.a_I_m_s2[2] = 9.81;
   f.imu.data_good = true;

@@ -1,8 +1,11 @@
-# Figures of one cassie-run log: gnuplot -e "dir='build/sim/hold_standing'" tools/plot_sim.gp
+# Figures of one cassie-run log: gnuplot -c tools/plot_sim.gp build/sim/hold_standing
+# (the directory arrives as the string ARG1, never as gnuplot code: cassie-run runs gnuplot with
+# an argument vector, no shell; `gnuplot -e "dir='...'" tools/plot_sim.gp` also works by hand)
 #   dir/pelvis_height.png   true pelvis height (and the 0.5 m fall threshold)
 #   dir/grf.png             vertical GRF per foot, true contact shaded
 #   dir/mode.png            supervisor mode over time
 # Columns are read by name from the header row (docs/simulation.md).
+if (ARGC >= 1) dir = ARG1
 if (!exists("dir")) dir = "."
 log = dir."/log.csv"
 set datafile separator comma

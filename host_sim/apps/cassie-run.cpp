@@ -8,24 +8,37 @@
 // grf.png, mode.png (gnuplot, tools/plot_sim.gp). --frames writes PNG frames for
 // tools/make_video.sh. Exit status 0 when every scenario ran (whatever the robot did), 1 on an
 // error (bad scenario file, unwritable directory), 2 on bad arguments.
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "hal/posix/cli_args.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/scenario/scenario_run.hpp"
 
 namespace {
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: cassie-run SCENARIO.scn [MORE.scn ...] --out DIR [--frames DIR] [--fps N] [--size WxH]\n"
-               "                  [--decimation N] [--no-plots]\n");
+constexpr const char* kUsage =
+    "usage: cassie-run SCENARIO.scn [MORE.scn ...] --out DIR [--parents] [--frames DIR] [--fps N] [--size WxH]\n"
+    "                  [--decimation N] [--no-plots]\n"
+    "  --out DIR         output directory, created if missing (its parent must exist unless --parents)\n"
+    "  --parents         create missing parent directories of --out and --frames\n"
+    "  --frames DIR      PNG frames (one scenario only)   --fps N  frames per second (0 < N <= 1000)\n"
+    "  --size WxH        frame size (16x16 .. 1920x1080)  --decimation N  one log row every N ticks (1..2000)\n"
+    "  --no-plots        no gnuplot figures\n";
+
+int usage(const std::string& why = "") {
+  if (!why.empty()) std::fprintf(stderr, "cassie-run: %s\n", why.c_str());
+  std::fputs(kUsage, stderr);
   return 2;
 }
 
@@ -42,83 +55,140 @@ std::string find_plot_script() {
   return "";
 }
 
+// Writes the whole file and checks every step, including the close (a full disk shows there).
 bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  return static_cast<bool>(f);
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return false;
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool flushed = std::fflush(f) == 0;
+  return (std::fclose(f) == 0) && written && flushed;
 }
 
+// Creates `dir` (one level, or with its parents if asked); an existing directory is fine.
+bool make_directory(const std::string& dir, bool parents, std::string* error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return true;
+  if (parents) {
+    std::filesystem::create_directories(dir, ec);
+  } else {
+    std::filesystem::create_directory(dir, ec);
+  }
+  if (ec || !std::filesystem::is_directory(dir)) {
+    *error = dir + ": cannot create directory (" + (ec ? ec.message() : std::string("not a directory")) +
+             (parents ? ")" : "; --parents creates missing parents)");
+    return false;
+  }
+  return true;
+}
+
+// gnuplot with an argument vector (fork/exec, no shell): the directory reaches the script as the
+// string ARG1 (gnuplot -c), so no byte of it is ever interpreted as a command.
 void plot(const std::string& dir) {
   const std::string script = find_plot_script();
   if (script.empty()) {
     std::fprintf(stderr, "cassie-run: tools/plot_sim.gp not found, no figures\n");
     return;
   }
-  const std::string command = "gnuplot -e \"dir='" + dir + "'\" '" + script + "'";
-  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "cassie-run: gnuplot failed (%s)\n", command.c_str());
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    std::fprintf(stderr, "cassie-run: fork failed (%s), no figures\n", std::strerror(errno));
+    return;
+  }
+  if (pid == 0) {
+    const char* argv[] = {"gnuplot", "-c", script.c_str(), dir.c_str(), nullptr};
+    execvp(argv[0], const_cast<char* const*>(argv));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "cassie-run: gnuplot failed for %s (%s %d)\n", dir.c_str(),
+                 WIFEXITED(status) ? "exit" : "signal", WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> scenario_paths;
-  std::string out_dir, frames_dir;
+  std::string out_dir, frames_dir, error;
   host_sim::RunOptions options;
   bool plots = true;
+  bool parents = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--out" && has_value) {
+    const bool takes_value = a == "--out" || a == "--frames" || a == "--fps" || a == "--size" || a == "--decimation";
+    if (takes_value && i + 1 >= argc) return usage(a + " needs a value");
+    if (cli::is_help(argv[i])) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--out") {
       out_dir = argv[++i];
-    } else if (a == "--frames" && has_value) {
+      if (out_dir.empty()) return usage("--out: empty directory name");
+    } else if (a == "--frames") {
       frames_dir = argv[++i];
-    } else if (a == "--fps" && has_value) {
-      options.fps = std::atof(argv[++i]);
-      if (!(options.fps > 0.0)) return usage();
-    } else if (a == "--size" && has_value) {
-      if (std::sscanf(argv[++i], "%dx%d", &options.frame_width, &options.frame_height) != 2 ||
-          options.frame_width < 16 || options.frame_height < 16 || options.frame_width > 1920 ||
-          options.frame_height > 1080) {
-        return usage();
+      if (frames_dir.empty()) return usage("--frames: empty directory name");
+    } else if (a == "--fps") {
+      if (!cli::parse_double(a, argv[++i], 1e-3, 1000.0, &options.fps, &error)) return usage(error);
+    } else if (a == "--size") {
+      const std::string size = argv[++i];
+      const size_t x = size.find('x');
+      if (x == std::string::npos) return usage("--size: expected WxH, got '" + size + "'");
+      if (!cli::parse_int("--size width", size.substr(0, x).c_str(), 16, 1920, &options.frame_width, &error) ||
+          !cli::parse_int("--size height", size.substr(x + 1).c_str(), 16, 1080, &options.frame_height, &error)) {
+        return usage(error);
       }
-    } else if (a == "--decimation" && has_value) {
-      options.log_decimation = std::atoi(argv[++i]);
-      if (options.log_decimation < 1) return usage();
+    } else if (a == "--decimation") {
+      if (!cli::parse_int(a, argv[++i], 1, 2000, &options.log_decimation, &error)) return usage(error);
     } else if (a == "--no-plots") {
       plots = false;
+    } else if (a == "--parents") {
+      parents = true;
     } else if (!a.empty() && a[0] == '-') {
-      return usage();
+      return usage("unknown option '" + a + "'");
     } else {
       scenario_paths.push_back(a);
     }
   }
-  if (scenario_paths.empty() || out_dir.empty()) return usage();
-  if (!frames_dir.empty() && scenario_paths.size() > 1) {
-    std::fprintf(stderr, "cassie-run: --frames takes one scenario\n");
-    return 2;
-  }
+  if (scenario_paths.empty()) return usage("no scenario given");
+  if (out_dir.empty()) return usage("--out DIR is required");
+  if (!frames_dir.empty() && scenario_paths.size() > 1) return usage("--frames takes one scenario");
 
   std::vector<host_sim::Scenario> scenarios(scenario_paths.size());
   for (size_t i = 0; i < scenario_paths.size(); ++i) {
-    std::string error;
     if (!host_sim::load_scenario_file(scenario_paths[i], &scenarios[i], &error)) {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 1;
     }
+  }
+  // Each scenario writes into DIR/<name>/: two with one name would overwrite each other.
+  std::set<std::string> names;
+  for (const host_sim::Scenario& scenario : scenarios) {
+    if (scenarios.size() > 1 && !names.insert(scenario.name).second) {
+      std::fprintf(stderr, "cassie-run: two scenarios are named '%s' (%s): names must be unique\n",
+                   scenario.name.c_str(), scenario.source.c_str());
+      return 1;
+    }
+  }
+  if (!make_directory(out_dir, parents, &error) || (!frames_dir.empty() && !make_directory(frames_dir, parents, &error))) {
+    std::fprintf(stderr, "cassie-run: %s\n", error.c_str());
+    return 1;
   }
 
   std::string aggregate = "{\"scenarios\": [\n";
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const host_sim::Scenario& scenario = scenarios[i];
     const std::string dir = scenarios.size() == 1 ? out_dir : out_dir + "/" + scenario.name;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (!frames_dir.empty()) std::filesystem::create_directories(frames_dir, ec);
+    if (!make_directory(dir, false, &error)) {
+      std::fprintf(stderr, "cassie-run: %s\n", error.c_str());
+      return 1;
+    }
     host_sim::RunOptions run = options;
     run.log_path = dir + "/log.csv";
     run.frames_dir = frames_dir;
     host_sim::RunResult result;
-    std::string error;
     if (!host_sim::run_scenario(scenario, run, &result, &error)) {
       std::fprintf(stderr, "cassie-run: %s: %s\n", scenario.name.c_str(), error.c_str());
       return 1;

@@ -187,21 +187,25 @@ bool SimLogWriter::open(const std::string& path, std::string* error) {
     return false;
   }
   rows_ = 0;
+  failed_ = false;
   const std::string header = sim_log_header();
-  std::fwrite(header.data(), 1, header.size(), file_);
+  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) failed_ = true;
   return true;
 }
 
 void SimLogWriter::write(const LogSample& sample) {
   if (file_ == nullptr) return;
   const std::string row = format_sim_log_row(sample);
-  std::fwrite(row.data(), 1, row.size(), file_);
+  if (std::fwrite(row.data(), 1, row.size(), file_) != row.size()) failed_ = true;
   ++rows_;
 }
 
-void SimLogWriter::close() {
-  if (file_ != nullptr) std::fclose(file_);
+bool SimLogWriter::close() {
+  if (file_ == nullptr) return !failed_;
+  if (std::fflush(file_) != 0) failed_ = true;
+  if (std::fclose(file_) != 0) failed_ = true;
   file_ = nullptr;
+  return !failed_;
 }
 
 }  // namespace host_sim

@@ -70,12 +70,14 @@ class SimLogWriter {
   ~SimLogWriter() { close(); }
   bool open(const std::string& path, std::string* error);
   void write(const LogSample& sample);
-  void close();
+  // False if any write, the flush or the close failed (a full disk): the log is incomplete.
+  bool close();
   uint64_t rows() const { return rows_; }
 
  private:
   std::FILE* file_ = nullptr;
   uint64_t rows_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace host_sim

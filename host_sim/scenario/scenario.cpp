@@ -1,8 +1,11 @@
 #include "host_sim/scenario/scenario.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +14,12 @@ namespace host_sim {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 // One statement being parsed: its tokens and where it came from, for error messages.
 class Statement {
@@ -144,6 +153,7 @@ bool parse_terrain(Statement& s, Terrain& terrain) {
         !s.number(2, &terrain.step_x_m)) {
       return false;
     }
+    if (std::fabs(terrain.step_x_m) > 100.0) return s.fail("'terrain step': |x| must be <= 100 m, got " + s.argument(2));
     if (terrain.step_height_m > 0.5) return s.fail("'terrain step': height must be <= 0.5 m, got " + s.argument(1));
     terrain.kind = TerrainKind::kStep;
   } else {
@@ -187,6 +197,7 @@ bool parse_fault(Statement& s, Scenario& scenario) {
       return s.fail("'fault encoder_jump' expects drive or joint, got '" + s.argument(3) + "'");
     }
     if (!s.number(5, &f.offset_rad)) return false;
+    if (std::fabs(f.offset_rad) > 10.0) return s.fail("'fault encoder_jump': |offset| must be <= 10 rad, got " + s.argument(5));
   } else {
     return s.fail("unknown fault kind '" + kind + "' (nan imu_invalid encoder_jump frozen lost)");
   }
@@ -207,7 +218,15 @@ bool parse_mismatch(Statement& s, ModelMismatch& mismatch) {
     return s.fail("unknown mismatch '" + s.argument(0) + "' (mass, spring, friction)");
   }
   if (!s.number_positive(1, target, "the scale")) return false;
-  if (*target > 10.0) return s.fail("'mismatch': scale must be <= 10, got " + s.argument(1));
+  // A plausible robot, not an arbitrary model: mass within ±50 % (payload, missing parts), spring
+  // stiffness ×0.25..4 (a different leaf spring), friction ×0.1..10. Outside this MuJoCo's
+  // integrator is not stable at 0.5 ms (mass 0.005 makes it reset every step).
+  const double lo = target == &mismatch.mass_scale ? 0.5 : target == &mismatch.spring_scale ? 0.25 : 0.1;
+  const double hi = target == &mismatch.mass_scale ? 2.0 : target == &mismatch.spring_scale ? 4.0 : 10.0;
+  if (*target < lo || *target > hi) {
+    return s.fail("'mismatch " + s.argument(0) + "': scale must be in [" + format_number(lo) + ", " + format_number(hi) +
+                  "], got " + s.argument(1));
+  }
   return true;
 }
 
@@ -215,9 +234,13 @@ bool parse_statement(Statement& s, Scenario& sc) {
   const std::string& key = s.key();
   if (key == "name") {
     if (!s.expect(1, "NAME")) return false;
+    if (!is_plain_name(s.argument(0))) {
+      return s.fail("'name': '" + s.argument(0) + "' is not a plain file name (letters, digits, '_', '-', '.'; at most 64; not starting with '.')");
+    }
     sc.name = s.argument(0);
   } else if (key == "duration") {
     if (!s.expect(1, "SECONDS") || !s.number_positive(0, &sc.duration_s, "the duration")) return false;
+    if (sc.duration_s < 5e-4) return s.fail("'duration' must be at least one tick (0.0005 s)");
     if (sc.duration_s > 3600.0) return s.fail("'duration' must be <= 3600 s");
   } else if (key == "seed") {
     if (!s.expect(1, "N") || !s.unsigned_integer(0, &sc.seed)) return false;
@@ -231,6 +254,10 @@ bool parse_statement(Statement& s, Scenario& sc) {
     return parse_terrain(s, sc.terrain);
   } else if (key == "floor_friction") {
     if (!s.expect(1, "MU") || !s.number_positive(0, &sc.terrain.floor_friction, "the friction")) return false;
+    // Physical floors: ice ≈ 0.02, rubber on concrete ≈ 1, nothing real is far above 2.
+    if (sc.terrain.floor_friction < 0.01 || sc.terrain.floor_friction > 5.0) {
+      return s.fail("'floor_friction' must be in [0.01, 5], got " + s.argument(0));
+    }
   } else if (key == "push") {
     Push p;
     if (!s.expect(5, "T FX FY FZ DURATION") || !s.number_at_least(0, 0.0, &p.time_s, "the time")) return false;
@@ -238,6 +265,14 @@ bool parse_statement(Statement& s, Scenario& sc) {
       if (!s.number(1 + i, &p.force_W_N[i])) return false;
     }
     if (!s.number_positive(4, &p.duration_s, "the duration")) return false;
+    // A push is a person or a test rig: 2 kN is six body weights of the 33 kg robot, and its
+    // impulse is capped at 500 N·s (the robot at 15 m/s), beyond which no controller is tested.
+    const double force_N = std::sqrt(p.force_W_N[0] * p.force_W_N[0] + p.force_W_N[1] * p.force_W_N[1] +
+                                     p.force_W_N[2] * p.force_W_N[2]);
+    if (force_N > 2000.0) return s.fail("'push': |F| must be <= 2000 N, got " + format_number(force_N) + " N");
+    if (force_N * p.duration_s > 500.0) {
+      return s.fail("'push': impulse |F|·duration must be <= 500 N·s, got " + format_number(force_N * p.duration_s));
+    }
     sc.pushes.push_back(p);
   } else if (key == "radio") {
     RadioEvent r;
@@ -261,6 +296,7 @@ bool parse_statement(Statement& s, Scenario& sc) {
   } else if (key == "udp_latency_ms") {
     double ms = 0.0;
     if (!s.expect(1, "MS") || !s.number_at_least(0, 0.0, &ms, "the latency")) return false;
+    if (ms > 1000.0) return s.fail("'udp_latency_ms' must be <= 1000, got " + s.argument(0));
     sc.udp.latency_s = ms * 1e-3;
   } else if (key == "udp_blackout") {
     if (!s.expect(2, "T DURATION") || !s.window(0, &sc.udp.blackout_start_s, &sc.udp.blackout_duration_s)) return false;
@@ -271,6 +307,20 @@ bool parse_statement(Statement& s, Scenario& sc) {
   }
   return true;
 }
+
+}  // namespace
+
+bool is_plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] == '.') return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+namespace {
 
 std::string default_name(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -314,17 +364,47 @@ bool parse_scenario(const std::string& text, const std::string& source, Scenario
 }
 
 bool load_scenario_file(const std::string& path, Scenario* scenario, std::string* error) {
-  std::ifstream file(path);
+  std::string scratch;
+  if (error == nullptr) error = &scratch;
+  // A directory opens as a stream on Linux and reads as empty: it would run the default scenario.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    *error = path + ": cannot open (" + std::strerror(errno) + ")";
+    return false;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    *error = path + ": not a regular file";
+    return false;
+  }
+  if (st.st_size > (1 << 20)) {
+    *error = path + ": larger than 1 MiB, not a scenario";
+    return false;
+  }
+  std::ifstream file(path, std::ios::binary);
   if (!file) {
-    if (error) *error = path + ": cannot open";
+    *error = path + ": cannot open (" + std::strerror(errno) + ")";
     return false;
   }
   std::ostringstream text;
   text << file.rdbuf();
+  if (file.bad() || (!file.eof() && file.fail() && st.st_size > 0)) {
+    *error = path + ": read error";
+    return false;
+  }
+  const std::string content = text.str();
+  if (content.find('\0') != std::string::npos) {
+    *error = path + ": contains a NUL byte, not a text scenario";
+    return false;
+  }
   *scenario = Scenario{};
   scenario->name = default_name(path);
   scenario->source = path;
-  return parse_scenario(text.str(), path, scenario, error);
+  if (!parse_scenario(content, path, scenario, error)) return false;
+  if (!is_plain_name(scenario->name)) {
+    *error = path + ": the file name '" + scenario->name + "' is not a plain scenario name: give one with 'name'";
+    return false;
+  }
+  return true;
 }
 
 const char* terrain_kind_name(TerrainKind kind) {

@@ -6,7 +6,7 @@
 // ignored, values are separated by blanks. Times in s, lengths in m, forces in N, angles in degrees
 // (converted to rad here), fractions in [0, 1]. docs/simulation.md lists every key; in short:
 //
-//   name NAME                         default: the file name without .scn
+//   name NAME                         default: the file name without .scn (a plain name: is_plain_name)
 //   duration SECONDS                  simulated time (> 0)
 //   seed N                            IMU noise and rough terrain (unsigned, fixed → bit-identical reruns)
 //   hold_pelvis on|off                pelvis held by springs (like `cassiesim -h`)
@@ -107,7 +107,13 @@ struct Scenario {
 bool parse_scenario(const std::string& text, const std::string& source, Scenario* scenario, std::string* error);
 
 // Reads and parses a file; the default name is the file name without directory and extension.
+// A regular, readable text file of at most 1 MiB (a directory, a device or an unreadable file is
+// an error, never the default scenario).
 bool load_scenario_file(const std::string& path, Scenario* scenario, std::string* error);
+
+// A scenario name is a directory name under cassie-run's --out: letters, digits, '_', '-', '.',
+// 1..64 characters, not starting with '.' (so no '/', no '..', no control characters).
+bool is_plain_name(const std::string& name);
 
 const char* terrain_kind_name(TerrainKind kind);
 const char* fault_kind_name(FaultKind kind);

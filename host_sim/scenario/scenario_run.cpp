@@ -72,6 +72,45 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+// MuJoCo's warnings during a run: kept here instead of MuJoCo's default handler, which appends
+// every one to MUJOCO_LOG.TXT (an unstable run otherwise grows that file every step).
+std::string g_last_mujoco_warning;
+void record_mujoco_warning(const char* text) { g_last_mujoco_warning = text != nullptr ? text : ""; }
+
+// Why the simulation can no longer be trusted, or "" if it can: MuJoCo reset it (its bad-qpos /
+// qvel / qacc check, which also sets the time back to 0), or its state is not finite.
+std::string instability(const mjModel* m, const mjData* d, double previous_time_s) {
+  static const struct {
+    int index;
+    const char* what;
+  } kChecks[] = {{mjWARN_BADQPOS, "bad qpos"}, {mjWARN_BADQVEL, "bad qvel"}, {mjWARN_BADQACC, "bad qacc"}};
+  for (const auto& c : kChecks) {
+    if (d->warning[c.index].number > 0) {
+      return std::string("MuJoCo reset the simulation (") + c.what + " at dof " +
+             std::to_string(d->warning[c.index].lastinfo) + ")" +
+             (g_last_mujoco_warning.empty() ? "" : ": " + g_last_mujoco_warning);
+    }
+  }
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return "non-finite qpos[" + std::to_string(i) + "]";
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return "non-finite qvel[" + std::to_string(i) + "]";
+  }
+  if (!(d->time >= previous_time_s)) return "the simulation time went backwards (a reset)";
+  return "";
+}
+
+// Restores MuJoCo's warning handler when the run ends, whichever way.
+struct WarningHandlerScope {
+  void (*previous)(const char*) = mju_user_warning;
+  WarningHandlerScope() {
+    g_last_mujoco_warning.clear();
+    mju_user_warning = record_mujoco_warning;
+  }
+  ~WarningHandlerScope() { mju_user_warning = previous; }
+};
+
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   char text[32];
@@ -102,6 +141,7 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
   }
   CassieSim& sim = *hal::host::simulator();
   if (!prepare_scenario_sim(scenario, sim, error)) return false;
+  const WarningHandlerScope warnings;
 
   SimLogWriter log;
   if (!options.log_path.empty() && !log.open(options.log_path, error)) return false;
@@ -131,9 +171,22 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
   using Clock = std::chrono::steady_clock;
   const Clock::time_point loop_start = Clock::now();
   const double cpu_start = process_cpu_s();
+  double previous_time_s = sim.time_s();
   while (!hal::should_stop()) {
     const Clock::time_point t0 = Clock::now();
     hal::wait_next_tick();
+    // An unstable simulation ends the scenario with an error (it would otherwise be reset by
+    // MuJoCo every step and never reach its duration).
+    const std::string unstable = instability(sim.model(), sim.data(), previous_time_s);
+    if (!unstable.empty()) {
+      if (error) {
+        char at[48];
+        std::snprintf(at, sizeof at, "%.4f", previous_time_s);
+        *error = "simulation unstable at t = " + std::string(at) + " s (tick " + std::to_string(tick) + "): " + unstable;
+      }
+      return false;
+    }
+    previous_time_s = sim.time_s();
     const Clock::time_point t1 = Clock::now();
     for (int i = 0; i < task_count; ++i) runs_before[i] = scheduler.stats(i).runs;
     fw::firmware_tick();
@@ -187,7 +240,10 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
   }
   result->wall_time_s = seconds_between(loop_start, Clock::now());
   result->cpu_time_s = process_cpu_s() - cpu_start;
-  log.close();
+  if (!log.close()) {
+    if (error) *error = options.log_path + ": write failed (disk full?)";
+    return false;
+  }
 
   result->sim_steps = tick;
   result->sim_time_s = sim.time_s();

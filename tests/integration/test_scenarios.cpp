@@ -2,6 +2,7 @@
 // scenario's events and faults as docs/safety.md says, and fixed seeds give bit-identical logs.
 // Durations are shortened where the outcome is decided early (the suite stays fast under ASan).
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "firmware/firmware.hpp"
@@ -126,4 +127,36 @@ TEST(Scenarios, SummaryNamesTheOutcome) {
   CHECK(j.find("\"fell\": false") != std::string::npos);
   CHECK(j.find("\"real_time_factor\": ") != std::string::npos);
   CHECK(j.find("\"tasks\": \"sensor_input+estimator+control\"") != std::string::npos);
+}
+
+// issue 21 item 4: a held robot (no foot in contact: the EKF on the IMU alone) stays in RUN; before
+// the fix its covariance passed the divergence limits after 8.1 s (estimator_divergence, DAMPING).
+TEST(Scenarios, AHeldRobotIsNoEstimatorDivergence) {
+  host_sim::Scenario s = load("hold_standing", 12.0);
+  s.imu_noise = false;
+  const host_sim::RunResult r = run_closed_loop(s);
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  UNSIGNED_LONGS_EQUAL(0, faults(r, fw::Fault::kEstimatorDivergence));
+  UNSIGNED_LONGS_EQUAL(0, r.supervisor.mode_changes - 1);  // STARTUP → RUN only
+}
+
+// issue 21 item 2: a simulation that goes unstable ends the run with an error naming the time and
+// the cause, instead of MuJoCo resetting it every step forever. The parser refuses these values
+// (host_sim/scenario/scenario.cpp); the runner is checked with them set directly.
+TEST(Scenarios, AnUnstableSimulationStopsWithAClearError) {
+  host_sim::Scenario s = load("hold_standing", 3.0);
+  host_sim::Push p;
+  p.time_s = 0.1;
+  p.force_W_N[0] = 1e12;
+  p.duration_s = 0.1;
+  s.pushes.push_back(p);
+  host_sim::RunOptions options;
+  host_sim::RunResult result;
+  std::string error;
+  CHECK_FALSE(host_sim::run_scenario(s, options, &result, &error));
+  std::printf("  [unstable push] %s\n", error.c_str());
+  CHECK_TEXT(error.find("simulation unstable at t = 0.1") == 0, error.c_str());
+  CHECK_TEXT(error.find("MuJoCo reset the simulation") != std::string::npos ||
+                 error.find("non-finite") != std::string::npos,
+             error.c_str());
 }

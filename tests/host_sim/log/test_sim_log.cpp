@@ -145,3 +145,14 @@ TEST(SimLog, DocumentationListsEveryColumn) {
                                   "`joint_<joint>_q_rad`", "`joint_<joint>_dq_rad_s`", "`cmd_<drive>_Nm`"};
   for (const char* p : group_patterns) CHECK_TEXT(md.find(p) != std::string::npos, p);
 }
+
+// issue 21 item 6: a full disk is an error, not a silently truncated log (/dev/full fails every
+// write with ENOSPC).
+TEST(SimLog, AFullDiskMakesCloseFail) {
+  host_sim::SimLogWriter log;
+  std::string error;
+  CHECK(log.open("/dev/full", &error));
+  host_sim::LogSample sample;
+  for (int i = 0; i < 100; ++i) log.write(sample);
+  CHECK_FALSE(log.close());
+}

@@ -202,3 +202,46 @@ TEST(ScenarioParser, EveryShippedScenarioParses) {
   }
   CHECK(count >= 10);
 }
+
+// issue 21: names are plain file names, values are bounded by physics, and a file that is not a
+// readable regular text file is an error (never the default scenario).
+TEST_GROUP(ScenarioHardening){};
+
+namespace {
+bool parses(const char* text, std::string* error = nullptr) {
+  host_sim::Scenario s;
+  std::string scratch;
+  return host_sim::parse_scenario(text, "t.scn", &s, error != nullptr ? error : &scratch);
+}
+}  // namespace
+
+TEST(ScenarioHardening, NamesArePlainFileNames) {
+  CHECK(parses("name walk_0.5-fast\n"));
+  const char* bad[] = {"name ../up\n", "name a/b\n", "name .hidden\n", "name x';system('id');'\n",
+                       "name \x01\n", "name aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"};
+  for (const char* text : bad) CHECK_FALSE_TEXT(parses(text), text);
+  CHECK(host_sim::is_plain_name("a"));
+  CHECK_FALSE(host_sim::is_plain_name(".."));
+  CHECK_FALSE(host_sim::is_plain_name(""));
+}
+
+TEST(ScenarioHardening, ValuesAreBoundedByPhysics) {
+  const char* bad[] = {"mismatch mass 0.005\n", "mismatch mass 2.5\n", "mismatch spring 0.1\n",
+                       "push 0.1 1e12 0 0 0.1\n", "push 0.1 1000 0 0 1\n", "floor_friction 1e308\n",
+                       "floor_friction 0.001\n", "udp_latency_ms 5000\n", "terrain step 0.1 1e9\n",
+                       "fault encoder_jump 0.1 0.1 drive 1 1e6\n", "duration 0.0001\n"};
+  for (const char* text : bad) CHECK_FALSE_TEXT(parses(text), text);
+  const char* good[] = {"mismatch mass 1.2\n", "push 0.1 300 0 0 0.2\n", "floor_friction 0.3\n",
+                        "udp_latency_ms 2\n"};
+  for (const char* text : good) CHECK_TEXT(parses(text), text);
+}
+
+TEST(ScenarioHardening, ADirectoryOrAMissingFileIsAnError) {
+  host_sim::Scenario s;
+  std::string error;
+  CHECK_FALSE(host_sim::load_scenario_file("host_sim/scenarios", &s, &error));
+  CHECK_TEXT(error.find("not a regular file") != std::string::npos, error.c_str());
+  CHECK_FALSE(host_sim::load_scenario_file("host_sim/scenarios/no_such.scn", &s, &error));
+  CHECK_TEXT(error.find("cannot open") != std::string::npos, error.c_str());
+  CHECK_FALSE(host_sim::load_scenario_file("/dev/zero", &s, &error));
+}

@@ -8,7 +8,10 @@
 #   make bench        benchmarks (callgrind instruction counts, µs per tick) -> build/bench/
 #   make sim          the closed-loop host simulation of every scenario -> build/sim/
 #   make video        an MP4 of a scenario, rendered headless (OSMesa) -> build/video/
-#   make fuzz         coverage-guided fuzzing of the Agility UDP decoders, 60 s (libFuzzer)
+#   make fuzz         coverage-guided fuzzing (libFuzzer, ASan+UBSan) of every parser of external
+#                     bytes (tools/fuzz.sh: UDP decoders, firmware input, scenario parser, sim
+#                     server datagrams, command lines), 60 s each
+#   make fuzz-long    the UDP decoders for 10^7 executions
 #   make clean        remove build/
 #
 # Source sets are discovered from the layout (README "Layout"), so adding a file never needs an
@@ -139,7 +142,7 @@ $(BUILD)/$(1)/lib/libhal_posix.a: $(call obj,$(1),$(call find_cpp,hal/posix))
 $(BUILD)/$(1)/lib/libhal_udp.a: $(call obj,$(1),$(call find_cpp,hal/udp))
 
 $(1)_UNIT_LIBS := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_replay.a \
-                  $(BUILD)/$(1)/lib/libcassie_core.a
+                  $(BUILD)/$(1)/lib/libcassie_core.a $(BUILD)/$(1)/lib/libhal_udp.a
 $(1)_SIM_LIBS  := $(BUILD)/$(1)/lib/libhost_sim.a $(BUILD)/$(1)/lib/libhal_host.a \
                   $(BUILD)/$(1)/lib/libhal_posix.a $(BUILD)/$(1)/lib/libcassie_core.a
 
@@ -261,9 +264,11 @@ test: test-build $(BUILD)/host/gait-opt
 	@tools/run_tests.sh $(filter-out %/sim_tests,$(host_TEST_BINS) $(asan_TEST_BINS)) tools/gait_selftest.sh \
 	  --alone $(filter %/sim_tests,$(host_TEST_BINS) $(asan_TEST_BINS))
 
-.PHONY: fuzz
+.PHONY: fuzz fuzz-long
 fuzz: | deps
 	tools/fuzz.sh 60
+fuzz-long: | deps
+	tools/fuzz.sh --runs 10000000 cassie_out_decoder
 
 .PHONY: bench bench-gaits gaits gait-selftest
 bench: host

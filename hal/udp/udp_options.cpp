@@ -52,7 +52,7 @@ const char* usage_text() {
          "  -d, --duration SECONDS     stop after SECONDS x 2000 ticks       (default: run until\n"
          "  -n, --ticks N              stop after N ticks                     SIGINT/SIGTERM)\n"
          "  -q, --quiet                no start-up / connection messages (the report stays)\n"
-         "      --help                 this text\n"
+         "  -h, --help                 this text\n"
          "On exit the firmware report is printed, then one line of link statistics:\n"
          "  udp: ticks=N sent=N resent=N received=N accepted=N wrong_size=N non_boolean=N\n"
          "       foreign=N superseded=N timeouts=N late_ticks=N in_order=N repeated=N lost=N\n"
@@ -71,11 +71,12 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
       {"duration", required_argument, nullptr, 'd'},       {"ticks", required_argument, nullptr, 'n'},
       {"quiet", no_argument, nullptr, 'q'},                {"help", no_argument, nullptr, kHelpOption},
       {nullptr, 0, nullptr, 0}};
-  optind = 1;
+  optind = 0;  // 0, not 1: GNU getopt then also drops its pointer into the previous argv (found by fuzzing: a
+              // second parse after one stopped inside "-ab" grouped options read freed memory)
   opterr = 0;
   for (;;) {
     int long_index = -1;
-    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:q", kLong, &long_index);
+    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:qh", kLong, &long_index);
     if (c == -1) break;
     unsigned long long value = 0;
     double seconds = 0.0;
@@ -106,6 +107,7 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
         options.tick_limit = value;
         break;
       case 'q': options.quiet = true; break;
+      case 'h':
       case kHelpOption: return ParseResult::kHelp;
       case ':':
         std::snprintf(error, error_size, "option %s needs a value", argv[optind - 1]);

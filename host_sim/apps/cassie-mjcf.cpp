@@ -5,11 +5,16 @@
 #include <cstdio>
 #include <string>
 
+#include "hal/posix/cli_args.hpp"
 #include "host_sim/model/cassie_mjcf.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUTDIR\n", argv[0]);
+  if (argc == 2 && cli::is_help(argv[1])) {
+    std::printf("usage: cassie-mjcf OUTDIR   (OUTDIR must exist)\n");
+    return 0;
+  }
+  if (argc != 2 || argv[1][0] == '-') {
+    std::fprintf(stderr, "usage: cassie-mjcf OUTDIR   (OUTDIR must exist)\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -27,8 +32,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot write %s\n", path.c_str());
       return 1;
     }
-    std::fwrite(it.xml.data(), 1, it.xml.size(), f);
-    std::fclose(f);
+    const bool written = std::fwrite(it.xml.data(), 1, it.xml.size(), f) == it.xml.size();
+    const bool flushed = std::fflush(f) == 0;
+    if (std::fclose(f) != 0 || !written || !flushed) {
+      std::fprintf(stderr, "cannot write %s (disk full?)\n", path.c_str());
+      return 1;
+    }
     char error[1000] = "";
     mjModel* m = host_sim::load_mjcf_string(it.xml, error, sizeof error);
     if (m == nullptr) {

@@ -5,13 +5,11 @@
 //   exit status 0 only if every table passes (options: integrator convergence studies).
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-
 #include <vector>
 
 #include "gaits/gait_library.hpp"
 #include "gaits/gait_tables.hpp"
+#include "hal/posix/cli_args.hpp"
 #include "host_sim/gait_check/gait_checker.hpp"
 
 int main(int argc, char** argv) {
@@ -22,15 +20,26 @@ int main(int argc, char** argv) {
     if (t != &gaits::kGaitSteppingSimple && t != &gaits::kGaitSteppingFull) tables.push_back(t);
   }
   host_sim::GaitCheckConfig config;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--step-ms") == 0 && i + 1 < argc) {
-      config.step_s = 1e-3 * std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--baumgarte") == 0 && i + 1 < argc) {
-      config.baumgarte_rate_radps = std::atof(argv[++i]);
+  const char* const kUsage = "usage: gait-check [--step-ms MS] [--baumgarte RAD_PER_S]\n"
+                             "  --step-ms MS          integrator step, 0.001 .. 10 ms\n"
+                             "  --baumgarte RATE      constraint stabilisation rate, 0 .. 1e4 rad/s\n";
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    double step_ms = 0.0;
+    if (args.is_help()) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (args.is("--step-ms")) {
+      if (args.take_double(1e-3, 10.0, &step_ms)) config.step_s = 1e-3 * step_ms;
+    } else if (args.is("--baumgarte")) {
+      args.take_double(0.0, 1e4, &config.baumgarte_rate_radps);
     } else {
-      std::fprintf(stderr, "usage: %s [--step-ms MS] [--baumgarte RAD_PER_S]\n", argv[0]);
-      return 2;
+      args.unknown();
     }
+  }
+  if (!args.ok()) {
+    std::fprintf(stderr, "gait-check: %s\n%s", args.error().c_str(), kUsage);
+    return 2;
   }
   std::vector<bool> passed;
   for (const gaits::GaitTable* t : tables) {

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <string>
+
+#include "hal/posix/cli_args.hpp"
 
 namespace bench {
 
@@ -20,8 +23,26 @@ void keep(double value) { g_sink = g_sink + value; }
 
 int run(int argc, char** argv, const Case* cases, int count) {
   const char* only = nullptr;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--case") == 0) only = argv[i + 1];
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is_help()) {
+      std::printf("usage: %s [--case NAME]\ncases:", argv[0]);
+      for (int c = 0; c < count; ++c) std::printf(" %s", cases[c].name);
+      std::printf("\n");
+      return 0;
+    } else if (args.is("--case")) {
+      if (args.take(&only)) {
+        bool known = false;
+        for (int c = 0; c < count; ++c) known = known || std::strcmp(only, cases[c].name) == 0;
+        if (!known) args.fail(std::string("--case: no case '") + only + "'");
+      }
+    } else {
+      args.unknown();
+    }
+  }
+  if (!args.ok()) {
+    std::fprintf(stderr, "%s: %s\nusage: %s [--case NAME]\n", argv[0], args.error().c_str(), argv[0]);
+    return 2;
   }
   const bool under_valgrind = RUNNING_ON_VALGRIND != 0;
   for (int c = 0; c < count; ++c) {

@@ -62,7 +62,8 @@ ServerParseResult parse_server_options(int argc, char** argv, ServerOptions& o, 
                                  {"blackout", required_argument, nullptr, kBlackout},
                                  {"help", no_argument, nullptr, kHelp},
                                  {nullptr, 0, nullptr, 0}};
-  optind = 1;
+  optind = 0;  // 0, not 1: GNU getopt then also drops its pointer into the previous argv (found by fuzzing: a
+              // second parse after one stopped inside "-ab" grouped options read freed memory)
   opterr = 0;
   for (;;) {
     int long_index = -1;

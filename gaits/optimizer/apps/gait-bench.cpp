@@ -12,6 +12,7 @@
 #include <string>
 
 #include "gaits/optimizer/gait_solve.hpp"
+#include "hal/posix/cli_args.hpp"
 
 namespace {
 
@@ -37,14 +38,21 @@ std::string row(const char* label, const PaperRow& paper, const gaits::opt::Gait
 int main(int argc, char** argv) {
   using namespace gaits::opt;
   std::string out = "build/bench/gaits.txt";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) {
-      out = argv[++i];
+  const char* const kUsage = "usage: gait-bench [--out FILE]\n";
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is_help()) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (args.is("--out")) {
+      args.take(&out);
     } else {
-      std::fprintf(stderr, "usage: %s [--out FILE]\n", argv[0]);
-      return 2;
+      args.unknown();
     }
+  }
+  if (!args.ok()) {
+    std::fprintf(stderr, "gait-bench: %s\n%s", args.error().c_str(), kUsage);
+    return 2;
   }
   SolverOptions options;
   options.print_level = 0;

@@ -42,6 +42,7 @@
 #include "gaits/optimizer/gait_solve.hpp"
 #include "gaits/optimizer/library_writer.hpp"
 #include "gaits/optimizer/table_writer.hpp"
+#include "hal/posix/cli_args.hpp"
 
 namespace {
 
@@ -174,43 +175,50 @@ int main(int argc, char** argv) {
   // the solve stops at violation 8.7e-4 (and a 0.1 bridge at 7.8e-6). Cold, vx = 0 takes 357.
   run.options.max_iter = 3000;
   std::string command = "build/host/gait-library";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has = i + 1 < argc;
-    if (a == "--model" && has) model = argv[++i];
-    else if (a == "--vx-min" && has) vx_min = std::atof(argv[++i]);
-    else if (a == "--vx-max" && has) vx_max = std::atof(argv[++i]);
-    else if (a == "--vx-step" && has) vx_step = std::atof(argv[++i]);
-    else if (a == "--vy-max" && has) vy_max = std::atof(argv[++i]);
-    else if (a == "--vy-step" && has) vy_step = std::atof(argv[++i]);
-    else if (a == "--rate-weight" && has) rate_weight = std::atof(argv[++i]);
-    else if (a == "--out" && has) out = argv[++i];
-    else if (a == "--max-iter" && has) run.options.max_iter = std::atoi(argv[++i]);
-    else if (a == "--ds" && has) ds_intervals = std::atoi(argv[++i]);
-    else if (a == "--ss" && has) ss_intervals = std::atoi(argv[++i]);
-    else if (a == "--no-fallback") fallback = false;
-    else if (a == "--cold") cold = true;
-    else if (a == "--dry-run") dry_run = true;
-    else if (a == "--verbose") run.options.print_level = 5;
-    else if (a == "--hessian" && has && parse_hessian_model(argv[i + 1], &run.options.hessian)) ++i;
-    else if (a == "--stepping-table" && i + 2 < argc) {
-      stepping_file = argv[++i];
-      stepping_symbol = argv[++i];
-      command += " " + a + " " + stepping_file + " " + stepping_symbol;
-      continue;
+  const char* const kUsage =
+      "usage: gait-library [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--vy-max V] [--vy-step V]\n"
+      "          [--rate-weight W] [--out FILE]\n"
+      "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
+      "          [--hessian lbfgs|exact|gauss-newton]\n"
+      "          [--stepping-table FILE SYMBOL]\n";
+  // Ranges: speeds within ±2 m/s, grid steps of at least 0.01 m/s (at most 401 × 101 entries),
+  // grids that fit in memory; a typo is an error, never a huge or negative grid.
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is_help()) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (args.is("--model")) args.take(&model);
+    else if (args.is("--vx-min")) args.take_double(-2.0, 0.0, &vx_min);
+    else if (args.is("--vx-max")) args.take_double(0.0, 2.0, &vx_max);
+    else if (args.is("--vx-step")) args.take_double(0.01, 2.0, &vx_step);
+    else if (args.is("--vy-max")) args.take_double(0.0, 1.0, &vy_max);
+    else if (args.is("--vy-step")) args.take_double(0.01, 1.0, &vy_step);
+    else if (args.is("--rate-weight")) args.take_double(0.0, 1e6, &rate_weight);
+    else if (args.is("--out")) args.take(&out);
+    else if (args.is("--max-iter")) args.take_int(0, 100000, &run.options.max_iter);
+    else if (args.is("--ds")) args.take_int(2, 200, &ds_intervals);
+    else if (args.is("--ss")) args.take_int(2, 200, &ss_intervals);
+    else if (args.is("--no-fallback")) fallback = false;
+    else if (args.is("--cold")) cold = true;
+    else if (args.is("--dry-run")) dry_run = true;
+    else if (args.is("--verbose")) run.options.print_level = 5;
+    else if (args.is("--hessian")) {
+      const char* name = nullptr;
+      if (args.take(&name) && !parse_hessian_model(name, &run.options.hessian)) {
+        args.fail(std::string("--hessian: '") + name + "' is not one of lbfgs, exact, gauss-newton");
+      }
+    } else if (args.is("--stepping-table")) {
+      if (args.take(&stepping_file)) args.take(&stepping_symbol);
     } else {
-      std::fprintf(stderr,
-                   "usage: %s [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--vy-max V] [--vy-step V]\n"
-                   "          [--rate-weight W] [--out FILE]\n"
-                   "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
-                   "          [--hessian lbfgs|exact|gauss-newton]\n"
-                   "          [--stepping-table FILE SYMBOL]\n",
-                   argv[0]);
-      return 2;
+      args.unknown();
     }
-    command += " " + a;
-    if (a != "--no-fallback" && a != "--cold" && a != "--dry-run" && a != "--verbose") command += std::string(" ") + argv[i];
   }
+  if (!args.ok()) {
+    std::fprintf(stderr, "gait-library: %s\n%s", args.error().c_str(), kUsage);
+    return 2;
+  }
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];  // recorded in the table's header
   if (model != "full" && model != "simple") {
     std::fprintf(stderr, "--model must be simple or full\n");
     return 2;

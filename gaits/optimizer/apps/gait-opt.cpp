@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gaits/optimizer/gait_solve.hpp"
+#include "hal/posix/cli_args.hpp"
 #include "gaits/optimizer/table_writer.hpp"
 
 int main(int argc, char** argv) {
@@ -24,47 +25,66 @@ int main(int argc, char** argv) {
   std::string model = "simple", table, symbol = "kGait";
   bool seed_simple = false;
   SolverOptions options;
-  for (int i = 1; i + 1 < argc; ++i)
+  const char* const kUsage =
+      "usage: gait-opt --model simple|full [--vx M_PER_S] [--vy M_PER_S] [--pelvis-z LO HI]\n"
+      "          [--hessian lbfgs|exact|gauss-newton]\n"
+      "          [--seed-simple] [--quiet]\n"
+      "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
+      "          [--swing-spring-accel RAD_PER_S2] [--rate-weight W]\n"
+      "          [--table FILE --symbol NAME]\n";
+  // The model first: the other options override its default settings.
+  static const char* const kModels[] = {"simple", "full", nullptr};
+  int model_index = 0;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--model") model = argv[i + 1];
+  }
+  std::string error;
+  if (!cli::parse_choice("--model", model.c_str(), kModels, &model_index, &error)) {
+    std::fprintf(stderr, "gait-opt: %s\n%s", error.c_str(), kUsage);
+    return 2;
+  }
   GaitSettings settings =
       default_gait_settings(model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--model" && i + 1 < argc) model = argv[++i];
-    else if (a == "--table" && i + 1 < argc) table = argv[++i];
-    else if (a == "--symbol" && i + 1 < argc) symbol = argv[++i];
-    else if (a == "--vx" && i + 1 < argc) settings.vx_mps = std::atof(argv[++i]);
-    else if (a == "--vy" && i + 1 < argc) settings.vy_mps = std::atof(argv[++i]);
-    else if (a == "--rate-weight" && i + 1 < argc) settings.base_rate_weight = std::atof(argv[++i]);
-    else if (a == "--pelvis-z" && i + 2 < argc) {
-      settings.pelvis_z_lo_m = std::atof(argv[++i]);
-      settings.pelvis_z_hi_m = std::atof(argv[++i]);
-    }
-    else if (a == "--hessian" && i + 1 < argc && parse_hessian_model(argv[i + 1], &options.hessian)) ++i;
-    else if (a == "--seed-simple") seed_simple = true;
-    else if (a == "--quiet") options.print_level = 0;
-    else if (a == "--rank") options.rank_report = true;
-    else if (a == "--check") {
+  // Ranges: what the model and the solver can mean (speeds beyond the library's, grids that fit
+  // in memory, physical loads and friction), so a typo is an error and not a huge allocation.
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is_help()) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (args.is("--model")) args.take(&model);
+    else if (args.is("--table")) args.take(&table);
+    else if (args.is("--symbol")) args.take(&symbol);
+    else if (args.is("--vx")) args.take_double(-2.0, 2.0, &settings.vx_mps);
+    else if (args.is("--vy")) args.take_double(-1.0, 1.0, &settings.vy_mps);
+    else if (args.is("--rate-weight")) args.take_double(0.0, 1e6, &settings.base_rate_weight);
+    else if (args.is("--pelvis-z")) {
+      if (args.take_double(0.3, 1.5, &settings.pelvis_z_lo_m) && args.take_double(0.3, 1.5, &settings.pelvis_z_hi_m) &&
+          !(settings.pelvis_z_lo_m < settings.pelvis_z_hi_m)) {
+        args.fail("--pelvis-z: LO must be below HI");
+      }
+    } else if (args.is("--hessian")) {
+      const char* name = nullptr;
+      if (args.take(&name) && !parse_hessian_model(name, &options.hessian)) {
+        args.fail(std::string("--hessian: '") + name + "' is not one of lbfgs, exact, gauss-newton");
+      }
+    } else if (args.is("--seed-simple")) seed_simple = true;
+    else if (args.is("--quiet")) options.print_level = 0;
+    else if (args.is("--rank")) options.rank_report = true;
+    else if (args.is("--check")) {
       options.derivative_test = true;
       options.max_iter = 0;
-    }
-    else if (a == "--max-iter" && i + 1 < argc) options.max_iter = std::atoi(argv[++i]);
-    else if (a == "--ds" && i + 1 < argc) settings.ds_intervals = std::atoi(argv[++i]);
-    else if (a == "--lift" && i + 2 < argc) {
-      settings.lift_unload_N = std::atof(argv[++i]);
-      settings.lift_friction_mu = std::atof(argv[++i]);
-    }
-    else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
-    else if (a == "--swing-spring-accel" && i + 1 < argc) settings.swing_spring_max_accel_radps2 = std::atof(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--vy M_PER_S] [--pelvis-z LO HI]\n"
-                   "          [--hessian lbfgs|exact|gauss-newton]\n"
-                   "          [--seed-simple] [--quiet]\n"
-                   "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
-                   "          [--swing-spring-accel RAD_PER_S2]\n"
-                   "          [--table FILE --symbol NAME]\n", argv[0]);
-      return 2;
-    }
+    } else if (args.is("--max-iter")) args.take_int(0, 100000, &options.max_iter);
+    else if (args.is("--ds")) args.take_int(2, 200, &settings.ds_intervals);
+    else if (args.is("--ss")) args.take_int(2, 200, &settings.ss_intervals);
+    else if (args.is("--lift")) {
+      if (args.take_double(0.0, 2000.0, &settings.lift_unload_N)) args.take_double(0.0, 5.0, &settings.lift_friction_mu);
+    } else if (args.is("--swing-spring-accel")) args.take_double(0.0, 1e7, &settings.swing_spring_max_accel_radps2);
+    else args.unknown();
+  }
+  if (!args.ok()) {
+    std::fprintf(stderr, "gait-opt: %s\n%s", args.error().c_str(), kUsage);
+    return 2;
   }
   const CassieModelKind kind = model == "full" ? CassieModelKind::kFull : CassieModelKind::kSimple;
   if (!table.empty() && settings.vy_mps != 0.0) {

@@ -176,7 +176,7 @@ TEST(ScenarioParser, ErrorsNameTheFileAndLine) {
   check_error("udp_blackout 1\n", "t.scn:1: ", "T DURATION");
   check_error("mismatch inertia 2\n", "t.scn:1: ", "unknown mismatch 'inertia'");
   check_error("mismatch mass 0\n", "t.scn:1: ", "must be > 0");
-  check_error("mismatch mass 11\n", "t.scn:1: ", "<= 10");
+  check_error("mismatch mass 11\n", "t.scn:1: ", "must be in [0.5, 2]");
   check_error("name\n", "t.scn:1: ", "'name' expects");
   check_error("duration 1\nfault lost 2 0.1\n", "t.scn: ", "starts after the end");
 }
@@ -188,7 +188,7 @@ TEST(ScenarioParser, LoadsAFileNamedAfterItself) {
   STRCMP_EQUAL("estop", s.name.c_str());
   STRCMP_EQUAL("host_sim/scenarios/estop.scn", s.source.c_str());
   CHECK_FALSE(host_sim::load_scenario_file("host_sim/scenarios/no_such.scn", &s, &error));
-  STRCMP_EQUAL("host_sim/scenarios/no_such.scn: cannot open", error.c_str());
+  STRCMP_EQUAL("host_sim/scenarios/no_such.scn: cannot open (No such file or directory)", error.c_str());
 }
 
 TEST(ScenarioParser, EveryShippedScenarioParses) {

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <limits>
 
 #include "firmware/firmware_config.hpp"
@@ -67,4 +68,67 @@ TEST(SensorValidation, UsesMirroredRangesForTheRightLeg) {
   CHECK(check() == fw::FrameCheck::kPositionOutOfRange);
   frame.drive[hal::kRightHipRoll].position_rad = -50.0 * deg;
   CHECK(check() == fw::FrameCheck::kValid);
+}
+
+// issue 21: the auxiliary fields, encoder continuity, frozen content and the robot's status.
+TEST(SensorValidation, RejectsNonFiniteAndImplausibleAuxiliaryFields) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  frame.imu.b_I_gauss[2] = nan;
+  CHECK(check() == fw::FrameCheck::kNonFinite);
+  frame = test_support::standing_frame();
+  frame.drive[3].temperature_C = nan;
+  CHECK(check() == fw::FrameCheck::kNonFinite);
+  frame = test_support::standing_frame();
+  frame.drive[8].torque_limit_Nm = std::numeric_limits<double>::infinity();
+  CHECK(check() == fw::FrameCheck::kNonFinite);
+  frame = test_support::standing_frame();
+  frame.imu.b_I_gauss[0] = 17.0;
+  CHECK(check() == fw::FrameCheck::kAuxOutOfRange);
+  frame = test_support::standing_frame();
+  frame.drive[1].temperature_C = 250.0;
+  CHECK(check() == fw::FrameCheck::kAuxOutOfRange);
+  frame = test_support::standing_frame();
+  frame.drive[1].torque_limit_Nm = -1.0;
+  CHECK(check() == fw::FrameCheck::kAuxOutOfRange);
+}
+
+TEST(SensorValidation, EncoderContinuityComparesTheStepWithTheVelocities) {
+  hal::SensorFrame next = frame;
+  next.receive_time_us = frame.receive_time_us + 500;
+  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  // Tolerance for one 0.5 ms tick: 0.02 + 5 · 0.0005 = 0.0225 rad.
+  next.drive[2].position_rad += 0.0224;
+  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  next.drive[2].position_rad += 0.0002;
+  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kEncoderJump);
+  // The same step at 40 rad/s reported by both frames is motion, not a jump.
+  next.drive[2].position_rad = frame.drive[2].position_rad + 0.02 + 40.0 * 0.0005;
+  frame.drive[2].velocity_rad_s = next.drive[2].velocity_rad_s = 40.0;
+  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  next.joint[hal::kLeftTarsus].position_rad -= 0.05;
+  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kEncoderJump);
+}
+
+TEST(SensorValidation, SameMeasurementsSeesAnyChangedBit) {
+  hal::SensorFrame next = frame;
+  next.sequence = frame.sequence + 1;  // bookkeeping, not a measurement
+  next.receive_time_us = frame.receive_time_us + 500;
+  CHECK(fw::same_measurements(frame, next));
+  next.imu.a_I_m_s2[2] = std::nextafter(frame.imu.a_I_m_s2[2], 100.0);
+  CHECK_FALSE(fw::same_measurements(frame, next));
+}
+
+TEST(SensorValidation, RobotStatusFlagsEachCondition) {
+  UNSIGNED_LONGS_EQUAL(0, fw::robot_status(frame));
+  frame.radio.signal_good = false;
+  frame.is_calibrated = false;
+  frame.drive[5].status_word = 0x0608;  // CiA 402 fault
+  frame.messages[3] = 700;
+  UNSIGNED_LONGS_EQUAL(fw::kStatusRadioLost | fw::kStatusNotCalibrated | fw::kStatusDriveFault | fw::kStatusDiagnostic,
+                       fw::robot_status(frame));
+  frame = test_support::standing_frame();
+  frame.drive[0].status_word = 0x0233;  // switched on, not enabled
+  UNSIGNED_LONGS_EQUAL(fw::kStatusDriveFault, fw::robot_status(frame));
+  frame.drive[0].status_word = 0x0617;  // quick stop active (bit 5 clear)
+  UNSIGNED_LONGS_EQUAL(fw::kStatusDriveFault, fw::robot_status(frame));
 }

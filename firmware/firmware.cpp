@@ -29,17 +29,14 @@ SupervisorState g_supervisor;
 Estimate g_estimate;
 ImuAccumulator g_imu_since_estimate;
 hal::CommandFrame g_command;
+uint32_t g_measured_time_us = 0;  // receive time of the last accepted frame whose measurements changed
 
-// Sensor input: accept the newest frame if it is plausible, otherwise keep the last valid one;
-// escalate to kSensorStale when no valid frame arrived for stale_limit_ticks (once the link has
-// been up: before its first frame the firmware waits, with zero torque, for as long as it takes).
-// Then what the robot says about itself (radio, calibration, drives, diagnostics, e-stop, SB):
-// each condition is raised once per episode (at its onset) and, while present, keeps kStartup
-// from promoting to kRun.
+// Plausibility of the incoming frame, and its encoders' continuity with the last accepted one.
 FrameCheck classify_incoming(const FirmwareConfig& config) {
   FrameCheck check = validate_sensor_frame(g_incoming, config.validation);
   if (check == FrameCheck::kValid && g_have_valid_frame) {
-    check = check_encoder_continuity(g_latest_valid, g_incoming, config.validation);
+    const double dt_s = 1e-6 * static_cast<double>(hal::elapsed_us(g_measured_time_us, g_incoming.receive_time_us));
+    check = check_encoder_continuity(g_latest_valid, g_incoming, dt_s, config.validation);
   }
   return check;
 }
@@ -57,9 +54,13 @@ void count_rejection(FrameCheck check) {
   supervisor_raise(g_supervisor, Fault::kSensorInvalid);
 }
 
-// Frozen frames: returns false (frame not used) once the frozen limit is reached.
+// Frozen frames (a valid frame identical to the last accepted one, or with the robot's packet
+// counter not advancing): returns false (frame not used) once the frozen limit is reached.
 bool frame_is_fresh(const FirmwareConfig& config) {
-  if (!g_have_valid_frame) return true;
+  if (!g_have_valid_frame) {
+    g_measured_time_us = g_incoming.receive_time_us;
+    return true;
+  }
   const bool identical = same_measurements(g_latest_valid, g_incoming);
   const bool counter_stuck = g_incoming.has_link_counter && g_latest_valid.has_link_counter &&
                              g_incoming.link_counter == g_latest_valid.link_counter;
@@ -67,7 +68,10 @@ bool frame_is_fresh(const FirmwareConfig& config) {
   g_input.consecutive_counter_stuck = counter_stuck ? g_input.consecutive_counter_stuck + 1 : 0;
   const bool frozen = g_input.consecutive_identical >= config.validation.frozen_identical_frames ||
                       g_input.consecutive_counter_stuck >= config.validation.frozen_counter_frames;
-  if (!frozen) return true;
+  if (!frozen) {
+    if (!identical) g_measured_time_us = g_incoming.receive_time_us;
+    return true;
+  }
   if (g_input.consecutive_identical == config.validation.frozen_identical_frames ||
       g_input.consecutive_counter_stuck == config.validation.frozen_counter_frames) {
     supervisor_raise(g_supervisor, Fault::kSensorFrozen);
@@ -107,6 +111,12 @@ bool robot_ready(const FirmwareConfig& config) {
   return status == 0 && !engaged && g_supervisor.mode_switch != ModeSwitch::kNull;
 }
 
+// Sensor input: accept the newest frame if it is plausible, otherwise keep the last valid one;
+// escalate to kSensorStale when no valid frame arrived for stale_limit_ticks (once a valid frame
+// has arrived: before the first one the firmware waits, with zero torque, for as long as it takes).
+// Then what the robot says about itself (radio, calibration, drives, diagnostics, e-stop, SB):
+// each condition is raised once per episode (at its onset) and, while present, keeps kStartup
+// from promoting to kRun.
 void sensor_input_task() {
   const FirmwareConfig& config = firmware_config();
   bool accepted = false;
@@ -202,6 +212,7 @@ void firmware_init() {
   estimator_reset();
   g_have_valid_frame = false;
   g_estop_engaged = false;
+  g_measured_time_us = 0;
   g_latest_valid = hal::SensorFrame{};
   g_command = hal::CommandFrame{};
   g_scheduler = Scheduler(kTasks, kTaskCount, firmware_config().scheduler, kTaskClock, on_task_overrun_fault);

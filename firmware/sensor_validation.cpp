@@ -78,9 +78,8 @@ bool step_explained(double q0, double v0, double q1, double v1, double dt, const
 }
 }  // namespace
 
-FrameCheck check_encoder_continuity(const hal::SensorFrame& previous, const hal::SensorFrame& frame,
+FrameCheck check_encoder_continuity(const hal::SensorFrame& previous, const hal::SensorFrame& frame, double dt,
                                     const SensorValidationConfig& config) {
-  const double dt = 1e-6 * static_cast<double>(frame.receive_time_us - previous.receive_time_us);  // wrap-safe
   for (int i = 0; i < hal::kNumDrives; ++i) {
     const hal::DriveSample& a = previous.drive[i];
     const hal::DriveSample& b = frame.drive[i];

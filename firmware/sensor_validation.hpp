@@ -65,8 +65,9 @@ enum class FrameCheck : uint8_t {
 FrameCheck validate_sensor_frame(const hal::SensorFrame& frame, const SensorValidationConfig& config);
 
 // Continuity of the encoders between the last accepted frame and a new one that passed
-// validate_sensor_frame (kValid or kEncoderJump). dt from their receive times.
-FrameCheck check_encoder_continuity(const hal::SensorFrame& previous, const hal::SensorFrame& frame,
+// validate_sensor_frame (kValid or kEncoderJump), dt_s apart: the time since `previous`'s
+// measurements were taken (for a run of identical frames, since the first of them).
+FrameCheck check_encoder_continuity(const hal::SensorFrame& previous, const hal::SensorFrame& frame, double dt_s,
                                     const SensorValidationConfig& config);
 
 // True if every measurement (drives, joints, IMU) is bit-for-bit the one of `previous`: a real

@@ -316,6 +316,23 @@ TEST(FirmwareFaults, AStepExplainedByTheVelocityIsNoJump) {
   CHECK(fw::firmware_input_stats().rejected_encoder_jump >= 1);
 }
 
+// A link that repeats one frame for 50 ms (short of the frozen limit) while the knee moves at
+// 2 rad/s: the first fresh frame is 0.1 rad on, over 50 ms of measurement time, not over one tick.
+TEST(FirmwareFaults, MotionAcrossAShortFreezeIsNoJump) {
+  g_velocity = 0.0;
+  g_edit = [](uint64_t tick, hal::SensorFrame& f) {
+    const uint64_t measured = tick >= 100 && tick < 200 ? 99 : tick;  // ticks 100..199 repeat tick 99
+    f.drive[hal::kLeftKnee].position_rad += 2.0 * 5e-4 * static_cast<double>(measured);
+    f.drive[hal::kLeftKnee].velocity_rad_s = 2.0;
+    f.imu.a_I_m_s2[0] = 1e-4 * static_cast<double>(measured % 7);
+    return true;
+  };
+  run_ticks(400);
+  UNSIGNED_LONGS_EQUAL(0, fw::firmware_input_stats().rejected_encoder_jump);
+  UNSIGNED_LONGS_EQUAL(0, faults(fw::Fault::kSensorFrozen));
+  CHECK(mode() == fw::Mode::kRun);
+}
+
 TEST(FirmwareFaults, APersistentEncoderJumpEndsInAStaleStop) {
   g_edit = [](uint64_t tick, hal::SensorFrame& f) {
     if (tick >= 100) f.drive[hal::kLeftHipPitch].position_rad += 0.4;

@@ -95,18 +95,21 @@ TEST(SensorValidation, RejectsNonFiniteAndImplausibleAuxiliaryFields) {
 TEST(SensorValidation, EncoderContinuityComparesTheStepWithTheVelocities) {
   hal::SensorFrame next = frame;
   next.receive_time_us = frame.receive_time_us + 500;
-  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  CHECK(fw::check_encoder_continuity(frame, next, 5e-4, config) == fw::FrameCheck::kValid);
   // Tolerance for one 0.5 ms tick: 0.02 + 5 · 0.0005 = 0.0225 rad.
   next.drive[2].position_rad += 0.0224;
-  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  CHECK(fw::check_encoder_continuity(frame, next, 5e-4, config) == fw::FrameCheck::kValid);
   next.drive[2].position_rad += 0.0002;
-  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kEncoderJump);
+  CHECK(fw::check_encoder_continuity(frame, next, 5e-4, config) == fw::FrameCheck::kEncoderJump);
   // The same step at 40 rad/s reported by both frames is motion, not a jump.
   next.drive[2].position_rad = frame.drive[2].position_rad + 0.02 + 40.0 * 0.0005;
   frame.drive[2].velocity_rad_s = next.drive[2].velocity_rad_s = 40.0;
-  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kValid);
+  CHECK(fw::check_encoder_continuity(frame, next, 5e-4, config) == fw::FrameCheck::kValid);
   next.joint[hal::kLeftTarsus].position_rad -= 0.05;
-  CHECK(fw::check_encoder_continuity(frame, next, config) == fw::FrameCheck::kEncoderJump);
+  CHECK(fw::check_encoder_continuity(frame, next, 5e-4, config) == fw::FrameCheck::kEncoderJump);
+  // After 50 ms (lost or frozen frames) the slack has grown: 0.02 + 5 · 0.05 = 0.27 rad.
+  frame.drive[2].velocity_rad_s = next.drive[2].velocity_rad_s = 0.0;
+  CHECK(fw::check_encoder_continuity(frame, next, 0.05, config) == fw::FrameCheck::kValid);
 }
 
 TEST(SensorValidation, SameMeasurementsSeesAnyChangedBit) {

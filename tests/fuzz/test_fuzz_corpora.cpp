@@ -12,6 +12,7 @@
 
 #include "CppUTest/TestHarness.h"
 
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);  // the codec target
 int fuzz_firmware_input(const uint8_t* data, size_t size);
 int fuzz_scenario_parser(const uint8_t* data, size_t size);
 int fuzz_sim_server_datagram(const uint8_t* data, size_t size);
@@ -38,6 +39,7 @@ int replay(const char* target, int (*fuzz)(const uint8_t*, size_t)) {
 
 TEST_GROUP(FuzzCorpora){};
 
+TEST(FuzzCorpora, CassieOutDecoder) { CHECK(replay("cassie_out_decoder", LLVMFuzzerTestOneInput) >= 10); }
 TEST(FuzzCorpora, FirmwareInput) { CHECK(replay("firmware_input", fuzz_firmware_input) >= 3); }
 TEST(FuzzCorpora, ScenarioParser) { CHECK(replay("scenario_parser", fuzz_scenario_parser) >= 10); }
 TEST(FuzzCorpora, SimServerDatagram) { CHECK(replay("sim_server_datagram", fuzz_sim_server_datagram) >= 3); }

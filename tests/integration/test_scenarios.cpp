@@ -160,3 +160,24 @@ TEST(Scenarios, AnUnstableSimulationStopsWithAClearError) {
                  error.find("non-finite") != std::string::npos,
              error.c_str());
 }
+
+// issue 21 item 5 closed loop: frozen frames and the radio's switches.
+TEST(Scenarios, FrozenFramesStopTheMotors) {
+  const host_sim::RunResult r = run_closed_loop(load("frozen_frames"));
+  CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
+  UNSIGNED_LONGS_EQUAL(1, faults(r, fw::Fault::kSensorFrozen));
+  CHECK(r.supervisor.last_fault == fw::Fault::kSensorFrozen);
+  CHECK(r.input.rejected_frozen > 0);
+}
+
+TEST(Scenarios, SbRecoversFromDampingAndAPartialSaStops) {
+  host_sim::Scenario s = load("operator_sb", 1.4);
+  host_sim::RunResult r = run_closed_loop(s);
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  UNSIGNED_LONGS_EQUAL(1, r.supervisor.operator_stops);
+  UNSIGNED_LONGS_EQUAL(1, r.supervisor.operator_resets);
+  UNSIGNED_LONGS_EQUAL(4, r.supervisor.mode_changes);  // STARTUP→RUN→DAMPING→STARTUP→RUN
+  r = run_closed_loop(load("operator_sb"));
+  CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
+  UNSIGNED_LONGS_EQUAL(1, faults(r, fw::Fault::kEStop));
+}

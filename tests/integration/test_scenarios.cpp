@@ -163,9 +163,14 @@ TEST(Scenarios, AnUnstableSimulationStopsWithAClearError) {
 
 // issue 21 item 5 closed loop: frozen frames and the radio's switches.
 TEST(Scenarios, FrozenFramesStopTheMotors) {
-  const host_sim::RunResult r = run_closed_loop(load("frozen_frames"));
+  // Frozen from 0.5 s: the 200th identical frame at ≈ 0.600 s; frames past it are not used, so
+  // the stale limit follows 10 ms later. Stopped in between, the stop is the frozen fault's.
+  host_sim::RunResult r = run_closed_loop(load("frozen_frames", 0.595));
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  r = run_closed_loop(load("frozen_frames", 0.605));
   CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
   UNSIGNED_LONGS_EQUAL(1, faults(r, fw::Fault::kSensorFrozen));
+  UNSIGNED_LONGS_EQUAL(0, faults(r, fw::Fault::kSensorStale));
   CHECK(r.supervisor.last_fault == fw::Fault::kSensorFrozen);
   CHECK(r.input.rejected_frozen > 0);
 }

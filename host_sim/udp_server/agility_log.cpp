@@ -15,6 +15,7 @@ bool AgilityLog::open(const std::string& path, std::string& error) {
     error = "cannot open log " + path + ": " + std::strerror(errno);
     return false;
   }
+  failed_ = false;
   return true;
 }
 
@@ -23,12 +24,17 @@ bool AgilityLog::write(const cassie_udp::CassieOut& out, const cassie_udp::Cassi
   uint8_t record[kAgilityLogRecordBytes];
   cassie_udp::pack_cassie_out(out, record);
   cassie_udp::pack_cassie_user_in(in, record + cassie_udp::kCassieOutPackedBytes);
-  return std::fwrite(record, 1, sizeof record, file_) == sizeof record;
+  const bool ok = std::fwrite(record, 1, sizeof record, file_) == sizeof record;
+  if (!ok) failed_ = true;
+  return ok;
 }
 
-void AgilityLog::close() {
-  if (file_ != nullptr) std::fclose(file_);
+bool AgilityLog::close() {
+  if (file_ == nullptr) return !failed_;
+  if (std::fflush(file_) != 0) failed_ = true;
+  if (std::fclose(file_) != 0) failed_ = true;
   file_ = nullptr;
+  return !failed_;
 }
 
 }  // namespace host_sim::udp_server

@@ -29,10 +29,12 @@ class AgilityLog {
   bool is_open() const { return file_ != nullptr; }
   // Appends one record; false after a write error.
   bool write(const cassie_udp::CassieOut& out, const cassie_udp::CassieUserIn& in);
-  void close();
+  // False if any write, the flush or the close failed (a full disk): the log is incomplete.
+  bool close();
 
  private:
   std::FILE* file_ = nullptr;
+  bool failed_ = false;
 };
 
 }  // namespace host_sim::udp_server

@@ -78,11 +78,13 @@ class Server {
     stats_.wall_time_s = 1e-9 * static_cast<double>(end_ns - start_ns);
   }
 
-  void finish() {
-    log_.close();
-    if (!sim_) return;
+  // False if the log could not be written completely (a full disk).
+  bool finish() {
+    const bool log_ok = log_.close();
+    if (!sim_) return log_ok;
     stats_.sim_time_s = sim_->time_s();
     stats_.pelvis_height_m = sim_->pelvis_truth().p_WB_m[2];
+    return log_ok;
   }
 
  private:
@@ -218,7 +220,10 @@ int run_sim_server(const ServerOptions& options, const volatile std::sig_atomic_
   Server server(options, stats);
   if (!server.set_up(error)) return 1;
   server.serve(stop);
-  server.finish();
+  if (!server.finish()) {
+    error = "log " + options.log_path + ": write failed (disk full?)";
+    return 1;
+  }
   return 0;
 }
 

@@ -34,11 +34,22 @@ void gate() {
   bench::keep(g_command.torque_Nm[3]);
 }
 
+// The checks the input stage adds on an accepted frame besides validate_sensor_frame (issue 21):
+// encoder continuity, frozen content, the robot's status. Worst case: nothing differs, so every
+// comparison runs.
+hal::SensorFrame g_next = make_frame();
+void input_checks() {
+  const fw::SensorValidationConfig& c = fw::firmware_config().validation;
+  const int jump = static_cast<int>(fw::check_encoder_continuity(g_frame, g_next, 5e-4, c));
+  bench::keep(jump + static_cast<int>(fw::same_measurements(g_frame, g_next)) + fw::robot_status(g_next));
+}
+
 const bench::Case kCases[] = {
     {"firmware.validate_sensor_frame", validate},
     {"firmware.gate_command", gate},
+    {"firmware.input_checks", input_checks},
 };
 
 }  // namespace
 
-int main(int argc, char** argv) { return bench::run(argc, argv, kCases, 2); }
+int main(int argc, char** argv) { return bench::run(argc, argv, kCases, 3); }

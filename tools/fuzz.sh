@@ -81,8 +81,15 @@ for target in "${targets[@]}"; do
   read -r -a extra <<< "$(flags_of "$target")"
   libs=()
   [ "$target" = sim_server_datagram ] && libs=(-lmujoco)
-  echo "== fuzz: building $bin (${#srcs[@]} sources)"
-  "$CLANGXX" "${common[@]}" "${extra[@]}" "${srcs[@]}" -o "$bin" "${libs[@]}"
+  # Rebuilt when a source, a header or this script is newer than the binary.
+  if [ -x "$bin" ] && [ -z "$(find "${srcs[@]}" tools/fuzz.sh algorithms firmware gaits hal host_sim tests/fuzz \
+                               -name '*.hpp' -newer "$bin" -o -name '*.cpp' -newer "$bin" -o -name fuzz.sh -newer "$bin" |
+                             head -n 1)" ]; then
+    echo "== fuzz: $bin is up to date"
+  else
+    echo "== fuzz: building $bin (${#srcs[@]} sources)"
+    "$CLANGXX" "${common[@]}" "${extra[@]}" "${srcs[@]}" -o "$bin" "${libs[@]}"
+  fi
 
   corpus=$out/corpus/$target
   seeds=$out/seeds/$target
@@ -118,7 +125,9 @@ for target in "${targets[@]}"; do
   fi
   summary+=("$target OK: ${executed:-?} executions, corpus $(ls "$corpus" | wc -l) inputs")
   if [ "${FUZZ_MERGE:-0}" = 1 ]; then
-    "$bin" -merge=1 "tests/fuzz/corpus/$target" "$corpus" > "$out/$target.merge.log" 2>&1
+    mkdir -p "tests/fuzz/corpus/$target"
+    "$bin" -merge=1 "tests/fuzz/corpus/$target" "$corpus" > "$out/$target.merge.log" 2>&1 ||
+      { echo "fuzz: merging the $target corpus failed (log $out/$target.merge.log)"; status=1; }
   fi
 done
 printf 'fuzz: %s\n' "${summary[@]}"

@@ -17,14 +17,15 @@ namespace {
 const cassie::LegGeometry g_geometry[2] = {cassie::make_leg_geometry(cassie::LegSide::kLeft),
                                            cassie::make_leg_geometry(cassie::LegSide::kRight)};
 const Eigen::Vector3d kImu_B_m = cassie::to_eigen(cassie::kImuSite_pelvis_m);
-const estimation::EkfConfig kEkfConfig{};
+estimation::EkfConfig g_ekf_config{};  // EkfConfig's defaults unless a host tool configures
 const estimation::LegMeasurementConfig kLegConfig{};
 
 estimation::EkfState g_ekf;
 estimation::EkfWorkspace g_workspace;
 cassie::ContactClassifierState g_contact[2];
-uint32_t g_last_frame_time_us = 0;
+uint32_t g_last_source_tick = 0;
 EstimatorStats g_stats;
+constexpr double kSourceTickPeriod_s = 1e-6 * hal::kSourceTickPeriod_us;
 
 // The frame's drive/joint samples of one leg in the estimator's order.
 estimation::LegSensors leg_sensors(const hal::SensorFrame& f, int leg) {
@@ -45,7 +46,7 @@ estimation::LegSensors leg_sensors(const hal::SensorFrame& f, int leg) {
 }
 
 void publish(const estimation::LegMeasurementResult (&legs)[2], const Eigen::Vector3d& w_I,
-             uint32_t sequence, Estimate& out) {
+             const hal::SensorFrame& frame, Estimate& out) {
   const Eigen::Matrix3d& R = g_ekf.R_WI;  // IMU axes = pelvis axes: R_WB = R_WI
   const Eigen::Vector3d w_B = w_I;
   const Eigen::Vector3d p_WB = g_ekf.p_WI_W - R * kImu_B_m;
@@ -69,7 +70,8 @@ void publish(const estimation::LegMeasurementResult (&legs)[2], const Eigen::Vec
     out.axial_force_N[leg] = legs[leg].axial_force_N;
     for (int i = 0; i < 3; ++i) out.grf_B_N[leg][i] = legs[leg].grf_P_N(i);
   }
-  out.source_sequence = sequence;
+  out.source_sequence = frame.sequence;
+  out.source_tick = frame.source_tick;
   out.valid = true;
 }
 
@@ -86,13 +88,33 @@ void imu_accumulate(ImuAccumulator& acc, const hal::ImuSample& imu) {
 void estimator_reset() {
   g_ekf = estimation::EkfState{};
   for (cassie::ContactClassifierState& c : g_contact) cassie::contact_classifier_reset(&c);
-  g_last_frame_time_us = 0;
+  g_last_source_tick = 0;
 }
 
 const EstimatorStats& estimator_stats() { return g_stats; }
 
+void estimator_configure(const estimation::EkfConfig& config) { g_ekf_config = config; }
+const estimation::EkfConfig& estimator_config() { return g_ekf_config; }
+
 EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc, Estimate& out) {
   if (acc.count == 0) return EstimatorResult::kWaiting;  // no new IMU sample since the last run
+  // The time step is the frames' tick count (sensor_frame.hpp), never a clock reading.
+  const uint32_t ticks = frame.source_tick - g_last_source_tick;  // mod 2^32
+  if (g_ekf.initialized) {
+    if (ticks == 0) {  // the same sample again: no time has passed, nothing to estimate
+      acc = ImuAccumulator{};
+      ++g_stats.repeated_frames;
+      return EstimatorResult::kWaiting;
+    }
+    if (ticks > kMaxBridgedTicks) {
+      // A gap longer than the firmware's stale-frame limit (or a source whose count went back):
+      // no prediction over it is worth keeping, so start again from this frame.
+      ++g_stats.gap_restarts;
+      estimator_reset();
+    } else if (ticks > acc.count) {
+      g_stats.lost_frame_ticks += ticks - acc.count;
+    }
+  }
   estimation::ImuMeasurement imu;
   for (int i = 0; i < 3; ++i) {
     imu.gyro_rad_s(i) = acc.gyro_sum_rad_s[i] / acc.count;
@@ -103,7 +125,7 @@ EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc
 
   const double* q = frame.imu.q_WI_wxyz;
   const Eigen::Matrix3d R_WI = cassie::rotation_from_quaternion(q[0], q[1], q[2], q[3]);
-  const Eigen::Vector3d gravity_I = R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, -kEkfConfig.gravity_m_s2);
+  const Eigen::Vector3d gravity_I = R_WI.transpose() * Eigen::Vector3d(0.0, 0.0, -g_ekf_config.gravity_m_s2);
   estimation::LegMeasurementResult legs[2];
   estimation::LegMeasurement measurements[2];
   for (int leg = 0; leg < 2; ++leg) {
@@ -120,23 +142,25 @@ EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc
     // Start with the IMU's attitude and the lower ankle on the ground (z = 0), at x = y = 0.
     double lowest = 0.0;
     for (int leg = 0; leg < 2; ++leg) lowest = std::fmin(lowest, (R_WI * measurements[leg].p_IC_I).z());
-    estimation::ekf_initialize(kEkfConfig, R_WI, Eigen::Vector3d(0.0, 0.0, -lowest), measurements, g_ekf);
+    estimation::ekf_initialize(g_ekf_config, R_WI, Eigen::Vector3d(0.0, 0.0, -lowest), measurements, g_ekf);
     ++g_stats.initializations;
-    g_last_frame_time_us = frame.receive_time_us;
-    publish(legs, imu.gyro_rad_s, frame.sequence, out);
+    g_last_source_tick = frame.source_tick;
+    publish(legs, imu.gyro_rad_s, frame, out);
     return EstimatorResult::kOk;
   }
 
-  const double dt = 1e-6 * static_cast<double>(frame.receive_time_us - g_last_frame_time_us);
-  g_last_frame_time_us = frame.receive_time_us;
+  const double dt = kSourceTickPeriod_s * static_cast<double>(ticks);
+  g_last_source_tick = frame.source_tick;
   const uint32_t gated_before = g_ekf.counters.gated_legs;
   const uint32_t constrained_before = g_ekf.counters.constrained_updates;
-  estimation::EkfStatus status = estimation::ekf_propagate(kEkfConfig, imu, dt, g_ekf, g_workspace);
+  const uint32_t touchdowns_before = g_ekf.counters.touchdowns;
+  estimation::EkfStatus status = estimation::ekf_propagate(g_ekf_config, imu, dt, g_ekf, g_workspace);
   if (status == estimation::EkfStatus::kOk) {
-    status = estimation::ekf_update(kEkfConfig, imu, measurements, g_ekf, g_workspace);
+    status = estimation::ekf_update(g_ekf_config, imu, measurements, g_ekf, g_workspace);
   }
   g_stats.gated_legs += g_ekf.counters.gated_legs - gated_before;
   g_stats.constrained_updates += g_ekf.counters.constrained_updates - constrained_before;
+  g_stats.touchdowns += g_ekf.counters.touchdowns - touchdowns_before;
   if (status == estimation::EkfStatus::kDiverged) {
     ++g_stats.divergences;
     estimator_reset();  // re-initialised from the next frame
@@ -147,7 +171,7 @@ EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& acc
     ++g_stats.rejected_inputs;
     return EstimatorResult::kRejected;
   }
-  publish(legs, imu.gyro_rad_s - g_ekf.gyro_bias_I, frame.sequence, out);
+  publish(legs, imu.gyro_rad_s - g_ekf.gyro_bias_I, frame, out);
   return EstimatorResult::kOk;
 }
 

@@ -5,6 +5,7 @@
 // The filter's state, workspace and the contact classifiers are static here (no heap).
 #include <cstdint>
 
+#include "algorithms/estimation/contact_ekf.hpp"
 #include "hal/sensor_frame.hpp"
 
 namespace fw {
@@ -21,6 +22,7 @@ struct Estimate {
   double grf_B_N[2][3] = {};           // ground on robot at each ankle, pelvis frame
   double axial_force_N[2] = {0.0, 0.0};
   uint32_t source_sequence = 0;        // sensor frame the estimate was made from
+  uint32_t source_tick = 0;            // and its source tick (SensorFrame::source_tick)
   bool valid = false;
 };
 
@@ -38,10 +40,22 @@ struct EstimatorStats {
   uint32_t rejected_inputs = 0;
   uint32_t gated_legs = 0;
   uint32_t constrained_updates = 0;
+  uint32_t touchdowns = 0;         // contact points set from the kinematics at touchdown
   uint32_t divergences = 0;
   uint32_t heel_spring_failures = 0;
   uint32_t grf_failures = 0;
+  uint32_t lost_frame_ticks = 0;   // source ticks bridged without a frame (propagated over, IMU held)
+  uint32_t repeated_frames = 0;    // runs on a frame of the same tick as the previous run (skipped)
+  uint32_t gap_restarts = 0;       // gaps beyond kMaxBridgedTicks: the filter started again
 };
+
+// Time step (estimator_run): dt = (frame.source_tick − previous run's source_tick) × 500 µs, so
+// the estimate depends on the frames only, not on when they arrived. Lost frames: the gap is
+// propagated over in one step with the mean of the IMU samples that did arrive (the EKF's process
+// noise grows with dt, so the kinematic update weighs in more after a gap). Gaps up to the
+// firmware's stale-frame limit (20 ticks = 10 ms, firmware_config) are bridged; a longer gap, or a
+// tick count that went backwards, re-initialises the filter from the frame after it.
+constexpr uint32_t kMaxBridgedTicks = 20;
 
 enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged };
 
@@ -49,5 +63,9 @@ void estimator_reset();
 // One run. kDiverged: the filter was reset and the caller must raise Fault::kEstimatorDivergence.
 EstimatorResult estimator_run(const hal::SensorFrame& frame, ImuAccumulator& imu, Estimate& out);
 const EstimatorStats& estimator_stats();
+// The filter's parameters (default: EkfConfig{}). Host tools and tests compare variants with it;
+// takes effect at the next run (call estimator_reset() too to start a comparison cleanly).
+void estimator_configure(const estimation::EkfConfig& config);
+const estimation::EkfConfig& estimator_config();
 
 }  // namespace fw

@@ -15,6 +15,8 @@ constexpr int kNumLegJoints = 6;      // encoder-only joints: per leg shin, tars
 constexpr int kNumRadioChannels = 16;
 constexpr int kNumTelemetry = 9;
 constexpr int kNumMessages = 4;
+// Cassie's sensor period: every source samples at 2 kHz (protocol facts §3).
+constexpr uint32_t kSourceTickPeriod_us = 500;
 
 // Drive order = cassie_user_in_t.torque order = MuJoCo actuator order.
 enum DriveIndex : int {
@@ -57,6 +59,11 @@ struct RadioSample {
 struct SensorFrame {
   uint32_t sequence = 0;           // incremented by the backend for every new frame
   uint32_t receive_time_us = 0;    // HAL monotonic clock when the frame arrived
+  // The source's 2 kHz tick at which the frame was sampled: the difference between two frames is
+  // the number of kSourceTickPeriod_us periods between them (1 = consecutive, > 1 = frames lost in
+  // between, 0 = the same sample again). The estimator's time step comes from it, never from
+  // receive_time_us: a lockstep simulator's frames arrive faster or slower than real time.
+  uint32_t source_tick = 0;
   DriveSample drive[kNumDrives];
   JointSample joint[kNumLegJoints];
   ImuSample imu;

@@ -59,6 +59,7 @@ void set_swing_covariance(const EkfConfig& config, int leg, Covariance& P) {
 void reinitialize_contact(const EkfConfig& config, const LegMeasurement& m, int leg, EkfState& s) {
   const int k = contact_index(leg);
   s.c_W[leg] = s.p_WI_W + s.R_WI * m.p_IC_I;
+  s.c_touchdown_W[leg] = s.c_W[leg];
   s.P.block<3, kErrorDim>(k, 0).setZero();
   s.P.block<kErrorDim, 3>(0, k).setZero();
   Eigen::Matrix<double, 3, kErrorDim> T = Eigen::Matrix<double, 3, kErrorDim>::Zero();
@@ -72,6 +73,15 @@ void reinitialize_contact(const EkfConfig& config, const LegMeasurement& m, int 
 }
 
 }  // namespace
+
+void drift_bounds(const EkfConfig& config, double force_N, Vec3& lo, Vec3& hi) {
+  const bool touchdown = config.drift_reference == EkfConfig::DriftReference::kTouchdown;
+  const double a = touchdown ? config.drift_touchdown_a_Nm : config.drift_a_Nm;
+  const double b = touchdown ? config.drift_touchdown_b_Nm : config.drift_b_Nm;
+  const double u = touchdown ? config.drift_touchdown_up_Nm : config.drift_up_Nm;
+  lo << -a / force_N, -a / force_N, -b / force_N;
+  hi << a / force_N, a / force_N, u / force_N;
+}
 
 void ekf_initialize(const EkfConfig& config, const Mat3& R_WI, const Vec3& p_WI_W,
                     const LegMeasurement (&legs)[kNumLegs], EkfState& state) {
@@ -294,9 +304,13 @@ EkfStatus ekf_update(const EkfConfig& config, const ImuMeasurement& imu, const L
     Vec3 hi = Vec3::Constant(kInf);
     const double force = legs[leg].force_norm_N;
     if (config.drift_constraint && r.leg_used[leg] && force > kMinDriftForce_N) {
-      const double xy = config.drift_a_Nm / force;
-      lo << -xy, -xy, -config.drift_b_Nm / force;
-      hi << xy, xy, 0.0;
+      drift_bounds(config, force, lo, hi);
+      if (config.drift_reference == EkfConfig::DriftReference::kTouchdown) {
+        // δc = Δc − (c⁻ − c_touchdown): the box shifted by the displacement already made.
+        const Vec3 made = s.c_W[leg] - s.c_touchdown_W[leg];
+        lo -= made;
+        hi -= made;
+      }
     }
     const Vec3 d = w.dx.segment<3>(contact_index(leg));
     for (int i = 0; i < 3; ++i) {

@@ -17,8 +17,10 @@
 //   velocity  z_v = −J θ̇                h_v = Rᵀ v + (ω̃ − b_ω) × f_FK
 // (the second is the paper's ċ = v + R(ω×f + Jθ̇) = 0 solved for the joint term).
 // Update: the paper's QP  min ‖δx‖²_{P⁻¹} + ‖y − H δx‖²_{R⁻¹}  s.t. eq. (contactcons) on the
-// contact displacement of each leg in contact, c⁺ − c⁻ = δc:  |δc_x|, |δc_y| ≤ a/F̄,
-// −b/F̄ ≤ δc_z ≤ 0, F̄ = ‖F_grf‖. Then P⁺ = P − P Hᵀ (H P Hᵀ + R)⁻¹ H P (Joseph form here).
+// contact displacement of each leg in contact: |Δc_x|, |Δc_y| ≤ a/F̄, −b/F̄ ≤ Δc_z ≤ u/F̄,
+// F̄ = ‖F_grf‖, where Δc = c⁺ − c_ref = δc + (c⁻ − c_ref) is a box on δc shifted by where the
+// contact already is relative to its reference (c⁻ itself per update, the touchdown point
+// otherwise; EkfConfig). Then P⁺ = P − P Hᵀ (H P Hᵀ + R)⁻¹ H P (Joseph form here).
 //
 // How the QP is solved (derivation). The objective equals ‖δx − δx_u‖²_{Σ⁻¹} + const, where
 // δx_u = K y is the ordinary EKF correction and Σ = (P⁻¹ + Hᵀ R⁻¹ H)⁻¹ = P⁺. Only the 6 contact
@@ -64,17 +66,31 @@ struct EkfConfig {
   double prior_contact_m = 0.025;
   double prior_gyro_bias_rad_s = 0.01;
   double prior_accel_bias_m_s2 = 0.1;
-  // eq. (contactcons): |Δc_xy| ≤ a/F̄, −b/F̄ ≤ Δc_z ≤ 0; a, b in N·m.
-  // Off by default, and why (measured, tests/algorithms/estimation/test_contact_ekf.cpp): the
-  // upper bound 0 on Δc_z clips every upward correction of a stance contact, however small,
-  // while downward ones pass. Absolute height is anchored only by the contacts, so with zero-mean
-  // kinematic noise the bound ratchets the whole estimate down: −0.28 m of height over 60 s of
-  // synthetic stepping, against < 1 mm without it. It does what the paper wants where the
-  // kinematics really drift upward in stance (unmodelled compliance): there it keeps the contact
-  // from rising at all (the drift test). Enable it where that error dominates.
+  // eq. (contactcons): −(a, a, b)/F̄ ≤ Δc ≤ (a, a, u)/F̄, a, b, u in N·m, Δc the displacement of a
+  // stance contact from a reference (DriftReference). The paper writes it per update with u = 0.
+  // Per update it ratchets (measured, tests/algorithms/estimation/test_contact_ekf.cpp): the upper
+  // bound 0 clips every upward correction of a stance contact, however small, while downward ones
+  // pass. Absolute height is anchored only by the contacts, so with zero-mean kinematic noise the
+  // bound walks the whole estimate down: −0.28 m of height over 60 s of synthetic stepping, against
+  // < 1 mm without it. Bounding the displacement from the touchdown point instead caps what the
+  // contact may drift over the whole stance, and the clipped upward corrections are no longer
+  // lost: the contact may come back up to its touchdown height.
   bool drift_constraint = false;
-  double drift_a_Nm = 0.05;
+  enum class DriftReference : uint8_t {
+    kPreviousUpdate,  // Δc = c⁺ − c⁻, the paper's literal form
+    kTouchdown,       // Δc = c⁺ − c_touchdown
+  };
+  DriftReference drift_reference = DriftReference::kTouchdown;
+  double drift_a_Nm = 0.05;   // per update: 0.3 mm at 160 N (half the robot's weight)
   double drift_b_Nm = 0.05;
+  double drift_up_Nm = 0.0;   // u: 0 = the contact never rises above its reference
+  // From touchdown: over a whole stance a contact carrying 160 N may move 1.9 mm each way. The
+  // box is symmetric (u = b) because any one-sided bound ratchets: with u = 0 from touchdown the
+  // synthetic test still loses 0.10 m of height in 60 s (the contact is clipped at its touchdown
+  // height in every stance and the next touchdown starts from the lowered pose).
+  double drift_touchdown_a_Nm = 0.3;
+  double drift_touchdown_b_Nm = 0.3;
+  double drift_touchdown_up_Nm = 0.3;
   // Innovation gate per leg: chi-square with 6 degrees of freedom at 1 − 1e-4.
   double gate_chi2 = 27.86;
   // Δt outside [min, max] is clamped (a late or early tick must not blow up the propagation).
@@ -128,6 +144,7 @@ struct EkfState {
   Vec3 accel_bias_I = Vec3::Zero();
   Vec3 gyro_bias_I = Vec3::Zero();
   Vec3 c_W[kNumLegs] = {Vec3::Zero(), Vec3::Zero()};
+  Vec3 c_touchdown_W[kNumLegs] = {Vec3::Zero(), Vec3::Zero()};  // where each contact was set at touchdown
   Covariance P = Covariance::Identity();
   bool in_contact[kNumLegs] = {false, false};
   bool initialized = false;
@@ -172,6 +189,10 @@ EkfStatus ekf_propagate(const EkfConfig& config, const ImuMeasurement& imu, doub
 // swing covariance), gating, the constrained update and the covariance update.
 EkfStatus ekf_update(const EkfConfig& config, const ImuMeasurement& imu, const LegMeasurement (&legs)[kNumLegs],
                      EkfState& state, EkfWorkspace& workspace, EkfUpdateReport* report = nullptr);
+
+// The box of eq. (contactcons) on a stance contact's displacement Δc from its reference, for a
+// leg pressing with ‖F_grf‖ = force_N > 0 (the constants of config.drift_reference).
+void drift_bounds(const EkfConfig& config, double force_N, Vec3& lo, Vec3& hi);
 
 // Non-finite state or covariance, or a navigation standard deviation beyond the limits.
 bool ekf_diverged(const EkfConfig& config, const EkfState& state);

@@ -20,7 +20,7 @@ namespace cassie_udp {
 //   radio.channel <- pelvis.radio.channel; radio.signal_good <- radioReceiverSignalGood AND
 //           receiverMedullaSignalGood (the radio is only trustworthy if both links are good)
 //   messages, is_calibrated <- messages, isCalibrated
-// frame.sequence and frame.receive_time_us belong to the backend and are left untouched.
+// frame.sequence, frame.receive_time_us and frame.source_tick belong to the backend and are left untouched.
 void to_sensor_frame(const CassieOut& message, hal::SensorFrame& frame);
 
 // The controller's command as cassie_user_in: torque_Nm[i] -> torque[i] (same drive order),

@@ -45,6 +45,7 @@ Status read_sensors(SensorFrame& frame) {
   cassie_udp::to_sensor_frame(g_out, frame);
   frame.sequence = ++g_sequence;
   frame.receive_time_us = now_us();
+  frame.source_tick = static_cast<uint32_t>(g_ticks);  // simulator steps taken: the frame's 2 kHz tick
   return Status::kOk;
 }
 

@@ -42,6 +42,7 @@ Status read_sensors(SensorFrame& frame) {
   frame = candidate;
   frame.sequence = ++g_sequence;
   frame.receive_time_us = g_tick_start_us;
+  frame.source_tick = static_cast<uint32_t>(g_tick - 1);  // the source's tick index
   return Status::kOk;
 }
 

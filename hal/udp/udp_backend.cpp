@@ -32,6 +32,8 @@ bool g_frame_ready = false;
 bool g_connected = false;
 uint32_t g_frame_sequence = 0;
 uint32_t g_frame_time_us = 0;
+uint32_t g_source_tick = 0;      // the peer's 2 kHz tick of the newest frame (SensorFrame::source_tick)
+uint32_t g_real_time_tick = 0;   // real time: 2 kHz periods elapsed on our clock since init
 uint8_t g_last_command[cassie_udp::kCassieUserInDatagramBytes] = {};
 bool g_command_since_last_tick = false;
 int64_t g_deadline_ns = 0;
@@ -84,6 +86,8 @@ bool drain_socket() {
   cassie_udp::decode_cassie_out_datagram(g_candidate, sizeof g_candidate, g_header, g_out, g_stats.codec);
   g_frame_ready = true;
   g_frame_time_us = now_us();
+  g_source_tick = udp::frame_source_tick(g_options.real_time, g_source_tick, g_header.seq_num_in_diff,
+                                         g_real_time_tick);
   if (!g_connected) {
     g_connected = true;
     if (!g_options.quiet) console_write("cassie-fw-udp: connected\n");
@@ -105,9 +109,12 @@ void wait_lockstep() {
 void wait_real_time() {
   g_deadline_ns += kTickPeriod_ns;
   const int64_t now_ns = posix_udp::monotonic_ns();
+  ++g_real_time_tick;
   if (now_ns > g_deadline_ns + kTickPeriod_ns) {
-    // More than a whole tick behind: start again from now rather than run a burst of ticks.
+    // More than a whole tick behind: start again from now rather than run a burst of ticks. The
+    // periods skipped still passed on the peer's clock (the wall clock in real time).
     ++g_stats.late_ticks;
+    g_real_time_tick += static_cast<uint32_t>((now_ns - g_deadline_ns) / kTickPeriod_ns);
     g_deadline_ns = now_ns;
   } else if (now_ns < g_deadline_ns) {
     posix_udp::sleep_until_ns(g_deadline_ns);
@@ -149,6 +156,8 @@ Status init() {
   g_frame_ready = false;
   g_connected = false;
   g_frame_sequence = 0;
+  g_source_tick = 0;
+  g_real_time_tick = 0;
   g_init_error[0] = '\0';
   posix_udp::close_socket(g_fd);
   g_fd = -1;
@@ -192,6 +201,7 @@ Status read_sensors(SensorFrame& frame) {
   cassie_udp::to_sensor_frame(g_out, frame);
   frame.sequence = ++g_frame_sequence;
   frame.receive_time_us = g_frame_time_us;
+  frame.source_tick = g_source_tick;
   return Status::kOk;
 }
 
@@ -216,6 +226,7 @@ void wait_next_tick() {
     ++g_stats.resent;
   }
   g_command_since_last_tick = false;
+  if (g_options.after_tick != nullptr) g_options.after_tick(g_options.after_tick_context);
   ++g_stats.ticks;
   if (g_options.real_time) {
     wait_real_time();

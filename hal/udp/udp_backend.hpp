@@ -40,6 +40,11 @@ struct Options {
   uint32_t reply_timeout_us = 500;  // lockstep only
   uint64_t tick_limit = 0;          // should_stop() after this many ticks (0 = run until a signal)
   bool quiet = false;               // no start-up / connection messages
+  char estimate_log_path[256] = "";  // cassie-fw-udp --estimate-log (udp_main.cpp), "" = none
+  // Called at the start of every wait_next_tick, i.e. after the firmware's previous tick (host
+  // tools: cassie-fw-udp --estimate-log). Not called before the first tick's wait.
+  void (*after_tick)(void* context) = nullptr;
+  void* after_tick_context = nullptr;
 };
 
 // Link statistics since hal::init().
@@ -56,6 +61,19 @@ struct LinkStats {
   uint64_t receive_errors = 0;
   cassie_udp::CodecCounters codec;  // accepted, wrong_size, non_boolean, header sequence accounting
 };
+
+// SensorFrame::source_tick of a newly received frame (the estimator's clock, see sensor_frame.hpp):
+//   lockstep   the peer steps once per command it gets and numbers every reply (packet header
+//              byte 0, facts §2), so the header step seq_num_in_diff is the number of simulator
+//              steps since the previous frame we used: 1 in order, > 1 after lost or superseded
+//              replies, 0 for a repeated one. Exact whatever the peer's speed against the wall clock.
+//   real time  the peer steps on its own 2 kHz clock and (cassiesim -r) numbers replies only when a
+//              command arrived, so its header does not count its steps; our 2 kHz tick count on
+//              CLOCK_MONOTONIC does (both clocks are real time by definition of the mode).
+inline uint32_t frame_source_tick(bool real_time, uint32_t previous_tick, uint8_t seq_num_in_diff,
+                                  uint32_t real_time_tick) {
+  return real_time ? real_time_tick : previous_tick + seq_num_in_diff;
+}
 
 // Must be called before hal::init().
 void configure(const Options& options);

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "firmware/firmware.hpp"
 #include "hal/hal.hpp"
 #include "hal/udp/udp_backend.hpp"
 #include "hal/udp/udp_options.hpp"
@@ -12,6 +13,18 @@ int firmware_main();
 
 namespace {
 void on_signal(int) { hal::udp::request_stop(); }
+
+// --estimate-log: the firmware's estimate, one line each time it is made from a newer frame, so a
+// test can compare it with the simulator's truth at the same tick (cassie-sim --truth-log).
+void log_estimate(void* context) {
+  static uint32_t last_tick = 0;
+  const fw::Estimate& e = fw::firmware_estimate();
+  if (!e.valid || e.source_tick == last_tick) return;
+  last_tick = e.source_tick;
+  std::fprintf(static_cast<std::FILE*>(context), "%u %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n",
+               static_cast<unsigned>(e.source_tick), e.p_WB_m[0], e.p_WB_m[1], e.p_WB_m[2], e.q_WB_wxyz[0],
+               e.q_WB_wxyz[1], e.q_WB_wxyz[2], e.q_WB_wxyz[3], e.v_WB_W_m_s[0], e.v_WB_W_m_s[1], e.v_WB_W_m_s[2]);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,8 +45,19 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 
+  std::FILE* estimate_log = nullptr;
+  if (options.estimate_log_path[0] != '\0') {
+    estimate_log = std::fopen(options.estimate_log_path, "w");
+    if (estimate_log == nullptr) {
+      std::fprintf(stderr, "cassie-fw-udp: cannot write %s\n", options.estimate_log_path);
+      return 2;
+    }
+    options.after_tick = log_estimate;
+    options.after_tick_context = estimate_log;
+  }
   hal::udp::configure(options);
   const int status = firmware_main();
+  if (estimate_log != nullptr) std::fclose(estimate_log);
   if (status != 0) {
     std::fprintf(stderr, "cassie-fw-udp: %s\n", hal::udp::init_error());
     return status;

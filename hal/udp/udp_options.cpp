@@ -52,6 +52,8 @@ const char* usage_text() {
          "  -d, --duration SECONDS     stop after SECONDS x 2000 ticks       (default: run until\n"
          "  -n, --ticks N              stop after N ticks                     SIGINT/SIGTERM)\n"
          "  -q, --quiet                no start-up / connection messages (the report stays)\n"
+         "  -e, --estimate-log FILE    one text line per new estimate: source tick, pelvis\n"
+         "                             position (m), quaternion wxyz, velocity (m/s, world)\n"
          "      --help                 this text\n"
          "On exit the firmware report is printed, then one line of link statistics:\n"
          "  udp: ticks=N sent=N resent=N received=N accepted=N wrong_size=N non_boolean=N\n"
@@ -70,12 +72,13 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
       {"realtime", no_argument, nullptr, 'r'},             {"timeout-us", required_argument, nullptr, 't'},
       {"duration", required_argument, nullptr, 'd'},       {"ticks", required_argument, nullptr, 'n'},
       {"quiet", no_argument, nullptr, 'q'},                {"help", no_argument, nullptr, kHelpOption},
+      {"estimate-log", required_argument, nullptr, 'e'},
       {nullptr, 0, nullptr, 0}};
   optind = 1;
   opterr = 0;
   for (;;) {
     int long_index = -1;
-    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:q", kLong, &long_index);
+    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:qe:", kLong, &long_index);
     if (c == -1) break;
     unsigned long long value = 0;
     double seconds = 0.0;
@@ -106,6 +109,7 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
         options.tick_limit = value;
         break;
       case 'q': options.quiet = true; break;
+      case 'e': ok = copy_address(optarg, options.estimate_log_path, sizeof options.estimate_log_path); break;
       case kHelpOption: return ParseResult::kHelp;
       case ':':
         std::snprintf(error, error_size, "option %s needs a value", argv[optind - 1]);

@@ -35,6 +35,7 @@ bool record_frames() {
     sim->step(command, out);
     cassie_udp::to_sensor_frame(out, frame);
     frame.receive_time_us = static_cast<uint32_t>(std::llround(sim->time_s() * 1e6));
+    frame.source_tick = static_cast<uint32_t>(k + 1);
     for (int i = 0; i < 10; ++i) {
       const double target = cassie::initial_leg_angle(i < 5 ? cassie::LegSide::kLeft : cassie::LegSide::kRight,
                                                       cassie::kLegActuators[i % 5].joint);

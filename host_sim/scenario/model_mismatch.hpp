@@ -5,7 +5,11 @@
 //   mass     every body except the world: body_mass and body_inertia (principal inertia) × scale,
 //            so the centre-of-mass positions and the shape of every inertia stay the table's;
 //   spring   jnt_stiffness of the shin (knee leaf spring) and heel-spring joints × scale;
-//   friction geom_friction (sliding, torsional, rolling) of every geom × scale.
+//   friction geom_friction (sliding, torsional, rolling) of every geom × scale;
+//   damping, armature  dof_damping, dof_armature of every dof outside the pelvis base × scale;
+//   achilles eq_solref time constant of both achilles `connect` loops ÷ √scale (stiffness × scale);
+//   contact  geom_solref / geom_solimp of every geom, opt.cone, opt.solver where set.
+// (Actuation delay and sensor latency act in time, not on the model: SimOptions.)
 // mj_setConst then recomputes the constants derived from masses (body_subtreemass, invweight0,
 // ...). It moves `data` to qpos0, so reset the simulator afterwards (CassieSim::reset()).
 #include <mujoco/mujoco.h>
@@ -14,7 +18,7 @@
 
 namespace host_sim {
 
-// Returns false (and changes nothing) if a spring joint is missing from the model.
+// Returns false (and changes nothing) if a spring joint, an achilles loop or the pelvis is missing.
 bool apply_model_mismatch(mjModel* model, mjData* data, const ModelMismatch& mismatch);
 
 }  // namespace host_sim

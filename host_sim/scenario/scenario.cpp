@@ -211,6 +211,91 @@ bool parse_mismatch(Statement& s, ModelMismatch& mismatch) {
   return true;
 }
 
+// Simulator-mismatch keys (docs/simulation.md, "Simulator mismatch"). Ranges are physical: scales
+// that keep the quantity non-negative and within a few times the model's, MuJoCo's own stability
+// limit for constraint time constants (≥ 2 timesteps = 1 ms), delays the delay lines can hold.
+constexpr const char* kSimMismatchKeys[] = {"hold_mode",          "hold_release",   "joint_damping_scale",
+                                            "armature_scale",     "achilles_stiffness_scale",
+                                            "contact_solref",     "contact_solimp", "contact_cone",
+                                            "contact_solver",     "actuation_delay_ms", "sensor_delay_steps"};
+
+bool is_sim_mismatch_key(const std::string& key) {
+  for (const char* k : kSimMismatchKeys) {
+    if (key == k) return true;
+  }
+  return false;
+}
+
+bool number_in(Statement& s, size_t i, double lo, double hi, double* value, const char* what) {
+  if (!s.number(i, value)) return false;
+  if (*value < lo || *value > hi) {
+    std::ostringstream range;
+    range << lo << ".." << hi;
+    return s.fail("'" + s.key() + "': " + what + " must be in " + range.str() + ", got " + s.argument(i));
+  }
+  return true;
+}
+
+bool parse_sim_mismatch(Statement& s, Scenario& sc) {
+  const std::string& key = s.key();
+  ModelMismatch& m = sc.mismatch;
+  if (key == "hold_mode") {
+    if (!s.expect(1, "spring|slide")) return false;
+    if (s.argument(0) != "spring" && s.argument(0) != "slide") {
+      return s.fail("'hold_mode' expects spring or slide, got '" + s.argument(0) + "'");
+    }
+    sc.hold_slide = s.argument(0) == "slide";
+  } else if (key == "hold_release") {
+    if (!s.expect(1, "T") || !s.number_at_least(0, 0.0, &sc.hold_release_s, "the time")) return false;
+  } else if (key == "joint_damping_scale") {
+    if (!s.expect(1, "SCALE") || !number_in(s, 0, 0.0, 5.0, &m.damping_scale, "the scale")) return false;
+  } else if (key == "armature_scale") {
+    if (!s.expect(1, "SCALE") || !number_in(s, 0, 0.0, 5.0, &m.armature_scale, "the scale")) return false;
+  } else if (key == "achilles_stiffness_scale") {
+    // timeconst 5 ms / √scale must stay >= 1 ms (scale <= 25) and <= 25 ms (a loop, not a rubber band).
+    if (!s.expect(1, "SCALE") || !number_in(s, 0, 0.04, 25.0, &m.achilles_stiffness_scale, "the scale")) return false;
+  } else if (key == "contact_solref") {
+    if (!s.expect(2, "TIMECONST DAMPRATIO") ||
+        !number_in(s, 0, 0.001, 0.1, &m.contact_solref[0], "the time constant (s)") ||
+        !number_in(s, 1, 0.05, 10.0, &m.contact_solref[1], "the damping ratio")) {
+      return false;
+    }
+  } else if (key == "contact_solimp") {
+    if (!s.expect_between(3, 5, "DMIN DMAX WIDTH [MID POWER]")) return false;
+    double v[5] = {0.0, 0.0, 0.0, 0.5, 2.0};  // MuJoCo's defaults of mid and power
+    if (!number_in(s, 0, 0.0001, 0.9999, &v[0], "dmin") || !number_in(s, 1, 0.0001, 0.9999, &v[1], "dmax") ||
+        !number_in(s, 2, 1e-5, 0.1, &v[2], "the width (m)")) {
+      return false;
+    }
+    if (s.arguments() >= 4 && !number_in(s, 3, 0.0001, 0.9999, &v[3], "mid")) return false;
+    if (s.arguments() == 5 && !number_in(s, 4, 1.0, 10.0, &v[4], "the power")) return false;
+    if (v[0] > v[1]) return s.fail("'contact_solimp': dmin must be <= dmax");
+    for (int i = 0; i < 5; ++i) m.contact_solimp[i] = v[i];
+  } else if (key == "contact_cone") {
+    if (!s.expect(1, "pyramidal|elliptic")) return false;
+    if (s.argument(0) != "pyramidal" && s.argument(0) != "elliptic") {
+      return s.fail("'contact_cone' expects pyramidal or elliptic, got '" + s.argument(0) + "'");
+    }
+    m.contact_cone = s.argument(0) == "pyramidal" ? 0 : 1;
+  } else if (key == "contact_solver") {
+    if (!s.expect(1, "pgs|cg|newton")) return false;
+    const std::string& v = s.argument(0);
+    if (v != "pgs" && v != "cg" && v != "newton") return s.fail("'contact_solver' expects pgs, cg or newton, got '" + v + "'");
+    m.contact_solver = v == "pgs" ? 0 : v == "cg" ? 1 : 2;
+  } else if (key == "actuation_delay_ms") {
+    double ms = 0.0;
+    if (!s.expect(1, "MS") || !number_in(s, 0, 0.0, 10.0, &ms, "the delay (ms)")) return false;
+    const double steps = ms / 0.5;
+    if (std::fabs(steps - std::round(steps)) > 1e-9) {
+      return s.fail("'actuation_delay_ms': the delay line runs in 0.5 ms steps, got " + s.argument(0));
+    }
+    m.actuation_delay_steps = static_cast<int>(std::lround(steps));
+  } else if (key == "sensor_delay_steps") {
+    if (!s.expect(1, "N") || !s.integer_in(0, 0, 10, &m.sensor_delay_steps)) return false;
+  }
+  return true;
+}
+
 bool parse_statement(Statement& s, Scenario& sc) {
   const std::string& key = s.key();
   if (key == "name") {
@@ -266,6 +351,8 @@ bool parse_statement(Statement& s, Scenario& sc) {
     if (!s.expect(2, "T DURATION") || !s.window(0, &sc.udp.blackout_start_s, &sc.udp.blackout_duration_s)) return false;
   } else if (key == "mismatch") {
     return parse_mismatch(s, sc.mismatch);
+  } else if (is_sim_mismatch_key(key)) {
+    return parse_sim_mismatch(s, sc);
   } else {
     return s.fail("unknown key '" + key + "'");
   }

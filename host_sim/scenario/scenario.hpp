@@ -27,9 +27,20 @@
 //   udp_latency_ms MS                 carried for the UDP sim server
 //   udp_blackout T DURATION           carried for the UDP sim server (cassie-sim --blackout)
 //   mismatch mass|spring|friction SCALE   the simulated robot differs from the firmware's model
+//   hold_mode spring|slide            how the pelvis is held (slide: its slide joints, cassiesim -h)
+//   hold_release T                    the hold lets go at T
+//   joint_damping_scale S             simulator mismatch (docs/simulation.md): joint damping,
+//   armature_scale S                    rotor armature, achilles loop stiffness, contact model,
+//   achilles_stiffness_scale S          actuation delay (0.5 ms steps of the drive delay line) and
+//   contact_solref TIMECONST DAMPRATIO  sensor latency
+//   contact_solimp DMIN DMAX WIDTH [MID POWER]
+//   contact_cone pyramidal|elliptic     contact_solver pgs|cg|newton
+//   actuation_delay_ms MS               sensor_delay_steps N
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "algorithms/cassie/cassie_parameters.hpp"
 
 namespace host_sim {
 
@@ -84,6 +95,17 @@ struct ModelMismatch {
   double mass_scale = 1.0;      // every robot body's mass and inertia
   double spring_scale = 1.0;    // stiffness of the shin and heel-spring joints
   double friction_scale = 1.0;  // every geom's friction coefficients
+  // Simulator mismatch (docs/simulation.md, "Simulator mismatch"): the ways other simulators and
+  // the robot differ from this simulator.
+  double damping_scale = 1.0;    // dof_damping of every joint but the pelvis base
+  double armature_scale = 1.0;   // dof_armature likewise
+  double achilles_stiffness_scale = 1.0;  // the achilles `connect` loops: timeconst / √scale
+  double contact_solref[2] = {-1.0, -1.0};  // floor/foot contact timeconst s, damping ratio (< 0: model's)
+  double contact_solimp[5] = {-1.0, -1.0, -1.0, -1.0, -1.0};  // dmin dmax width mid power (< 0: model's)
+  int contact_cone = -1;         // mjtCone (pyramidal 0, elliptic 1), < 0: model's
+  int contact_solver = -1;       // mjtSolver (PGS 0, CG 1, Newton 2), < 0: model's
+  int actuation_delay_steps = cassie::kMotorTorqueDelaySamples;  // drive delay line, 0.5 ms steps
+  int sensor_delay_steps = 0;    // extra latency of the whole frame, steps
 };
 
 struct Scenario {
@@ -92,6 +114,8 @@ struct Scenario {
   double duration_s = 3.0;
   uint64_t seed = 1;
   bool hold_pelvis = false;
+  bool hold_slide = false;        // hold by the pelvis' slide joints instead of springs
+  double hold_release_s = -1.0;   // the hold lets go at this time (< 0: never)
   bool imu_noise = false;
   int log_decimation = 4;
   Terrain terrain;

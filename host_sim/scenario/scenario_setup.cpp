@@ -13,6 +13,10 @@ bool scenario_sim_setup(const Scenario& scenario, ScenarioSimSetup* setup, std::
   setup->sim = SimOptions{};
   setup->sim.hold_pelvis = scenario.hold_pelvis;
   setup->sim.seed = scenario.seed;
+  setup->sim.hold_mode = scenario.hold_slide ? HoldMode::kSlide : HoldMode::kSpring;
+  setup->sim.hold_release_s = scenario.hold_release_s;
+  setup->sim.actuation_delay_steps = scenario.mismatch.actuation_delay_steps;
+  setup->sim.sensor_delay_steps = scenario.mismatch.sensor_delay_steps;
   if (scenario.imu_noise) {
     setup->sim.imu.gyro_noise_density_rad_s_sqrtHz = cassie::kGyroNoiseDensity_rad_s_sqrtHz;
     setup->sim.imu.accel_noise_density_m_s2_sqrtHz = cassie::kAccelNoiseDensity_m_s2_sqrtHz;
@@ -26,7 +30,7 @@ bool prepare_scenario_sim(const Scenario& scenario, CassieSim& sim, std::string*
     return false;
   }
   if (!apply_model_mismatch(sim.model(), sim.data(), scenario.mismatch)) {
-    if (error) *error = "scenario: the model lacks the shin/heel-spring joints";
+    if (error) *error = "scenario: the model lacks the shin/heel-spring joints, achilles loops or pelvis";
     return false;
   }
   sim.reset();

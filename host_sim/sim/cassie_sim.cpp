@@ -78,7 +78,7 @@ bool CassieSim::bind(std::string* error) {
         drive_qvel_[i] = m->jnt_dofadr[joint];
       }
       const DriveParams params = drive_params(kSides[s], k);
-      drives_[i] = DriveModel(params);
+      drives_[i] = DriveModel(params, options_.actuation_delay_steps);
       drive_encoders_[i] = DriveEncoder(cassie::kMotorEncoderBits[k], params.gear);
     }
     const char* encoder_joints[3] = {"shin", "tarsus", "foot"};
@@ -95,9 +95,25 @@ bool CassieSim::bind(std::string* error) {
   sensor_accel_ = require_id(m, mjOBJ_SENSOR, "pelvis-linear-acceleration", &missing);
   sensor_mag_ = require_id(m, mjOBJ_SENSOR, "pelvis-magnetometer", &missing);
   if (pelvis_body_ >= 0) {
-    const int base_joint = m->body_jntadr[pelvis_body_];
-    base_qpos_ = m->jnt_qposadr[base_joint];
-    base_qvel_ = m->jnt_dofadr[base_joint];
+    base_joint_ = m->body_jntadr[pelvis_body_];
+    base_qpos_ = m->jnt_qposadr[base_joint_];
+    base_qvel_ = m->jnt_dofadr[base_joint_];
+    // The slide hold needs the cassie.xml base: three slides then a ball, 6 dofs in a row.
+    const bool slides = m->body_jntnum[pelvis_body_] == 4 && m->jnt_type[base_joint_] == mjJNT_SLIDE &&
+                        m->jnt_type[base_joint_ + 1] == mjJNT_SLIDE && m->jnt_type[base_joint_ + 2] == mjJNT_SLIDE &&
+                        m->jnt_type[base_joint_ + 3] == mjJNT_BALL;
+    if (options_.hold_pelvis && options_.hold_mode == HoldMode::kSlide && !slides) {
+      missing += "the slide hold needs a pelvis on three slide joints and a ball joint\n";
+    }
+    if (slides) {
+      for (int k = 0; k < 6; ++k) base_damping_[k] = m->dof_damping[base_qvel_ + k];
+    }
+  }
+  if (options_.actuation_delay_steps < 0 || options_.actuation_delay_steps > kMaxActuationDelaySteps) {
+    missing += "actuation_delay_steps outside 0.." + std::to_string(kMaxActuationDelaySteps) + "\n";
+  }
+  if (options_.sensor_delay_steps < 0 || options_.sensor_delay_steps > kMaxSensorDelaySteps) {
+    missing += "sensor_delay_steps outside 0.." + std::to_string(kMaxSensorDelaySteps) + "\n";
   }
   if (m->opt.integrator != mjINT_EULER) missing += "the model must use the Euler integrator (mj_step1/2)\n";
   if (!missing.empty()) {
@@ -135,13 +151,34 @@ void CassieSim::reset() {
   mj_forward(m, d);
   for (int i = 0; i < 3; ++i) hold_p_WB_m_[i] = d->xpos[3 * pelvis_body_ + i];
   for (int i = 0; i < 10; ++i) {
-    drives_[i] = DriveModel(drives_[i].params());
+    drives_[i] = DriveModel(drives_[i].params(), drives_[i].delay_steps());
     drive_encoders_[i] = DriveEncoder(cassie::kMotorEncoderBits[i % 5], drives_[i].params().gear);
   }
   const int encoder_bits[3] = {cassie::kShinEncoderBits, cassie::kTarsusEncoderBits, cassie::kFootJointEncoderBits};
   for (int i = 0; i < 6; ++i) joint_encoders_[i] = JointEncoder(encoder_bits[i % 3]);
   imu_noise_ = ImuNoise(options_.imu, options_.seed, cassie::kTimestep_s);
   push_until_s_ = -1.0;
+  steps_ = 0;
+  set_slide_hold(options_.hold_pelvis && options_.hold_mode == HoldMode::kSlide && holding());
+}
+
+bool CassieSim::holding() const {
+  return options_.hold_pelvis && (options_.hold_release_s < 0.0 || data_->time < options_.hold_release_s);
+}
+
+// cassiesim -h on cassie.xml's base: slide stiffness about the held position, slide and ball
+// damping; off restores the model's own damping and no stiffness.
+void CassieSim::set_slide_hold(bool on) {
+  mjModel* m = model_.get();
+  slide_hold_on_ = on;
+  if (base_joint_ < 0 || m->jnt_type[base_joint_] != mjJNT_SLIDE) return;
+  for (int k = 0; k < 3; ++k) {
+    const int j = base_joint_ + k;
+    m->jnt_stiffness[j] = on ? kHoldStiffness_N_m : 0.0;
+    m->qpos_spring[m->jnt_qposadr[j]] = data_->qpos[m->jnt_qposadr[j]];
+    m->dof_damping[base_qvel_ + k] = on ? kHoldDamping_Ns_m : base_damping_[k];
+    m->dof_damping[base_qvel_ + 3 + k] = on ? kHoldRotDamping_Nms : base_damping_[3 + k];
+  }
 }
 
 void CassieSim::set_radio(const double channels[16]) { std::memcpy(radio_, channels, sizeof radio_); }
@@ -160,7 +197,7 @@ void CassieSim::apply_external_forces() {
   if (d->time < push_until_s_) {
     for (int i = 0; i < 3; ++i) force[i] += push_force_W_N_[i];
   }
-  if (options_.hold_pelvis) {
+  if (holding() && options_.hold_mode == HoldMode::kSpring) {
     double velocity[6];  // [angular; linear] of the pelvis in world axes
     mj_objectVelocity(m, d, mjOBJ_BODY, pelvis_body_, velocity, 0);
     for (int i = 0; i < 3; ++i) {
@@ -175,6 +212,7 @@ void CassieSim::apply_external_forces() {
 void CassieSim::step(const cassie_udp::CassieUserIn& command, cassie_udp::CassieOut& out) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  if (slide_hold_on_ && !holding()) set_slide_hold(false);  // released
   mj_step1(m, d);  // kinematics, position and velocity sensors at the current state
 
   const bool safe_torque_off = radio_[8] < 1.0;
@@ -215,6 +253,16 @@ void CassieSim::step(const cassie_udp::CassieUserIn& command, cassie_udp::Cassie
   }
   for (int i = 0; i < 16; ++i) out.pelvis.radio.channel[i] = radio_[i];
   fill_constant_fields(out);
+
+  // Extra sensor latency: report the frame of sensor_delay_steps steps ago (the oldest one there
+  // is during the first steps).
+  const int n = options_.sensor_delay_steps;
+  if (n > 0) {
+    const int slots = n + 1;
+    sensor_history_[steps_ % slots] = out;
+    out = sensor_history_[(steps_ >= static_cast<uint64_t>(n) ? steps_ - n : 0) % slots];
+  }
+  ++steps_;
 }
 
 // Fields the Agility simulator reports as constants (protocol facts §6).

@@ -13,6 +13,7 @@
 // speed-dependent torque limits, IMU white noise and bias random walk (seeded).
 #include <mujoco/mujoco.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -25,10 +26,25 @@
 
 namespace host_sim {
 
+// Longest extra sensor latency a simulator option may ask for: 10 steps = 5 ms.
+constexpr int kMaxSensorDelaySteps = 10;
+
+enum class HoldMode : uint8_t {
+  kSpring,  // external spring-damper force and torque on the pelvis (default)
+  kSlide,   // the pelvis' own slide joints stiffened and its ball joint damped (what `cassiesim -h`
+            // does to cassie.xml): joint springs, so MuJoCo's Euler step integrates their damping
+            // implicitly — numerically a different fixture from the external force
+};
+
 struct SimOptions {
-  bool hold_pelvis = false;   // pelvis held by 1e5 N/m springs, 1e4 N·s/m, 1e3 N·m·s/rad (like `cassiesim -h`)
+  bool hold_pelvis = false;   // pelvis held by 1e5 N/m, 1e4 N·s/m, 1e3 N·m·s/rad (like `cassiesim -h`)
+  HoldMode hold_mode = HoldMode::kSpring;
+  double hold_release_s = -1.0;  // the hold lets go at this simulated time (< 0: never)
   ImuNoiseConfig imu;         // default: ideal IMU
   unsigned long long seed = 1;
+  // Simulator mismatch in time (the model's own mismatch: host_sim/scenario/model_mismatch.hpp).
+  int actuation_delay_steps = cassie::kMotorTorqueDelaySamples;  // 0..kMaxActuationDelaySteps (Agility: 6)
+  int sensor_delay_steps = 0;  // 0..kMaxSensorDelaySteps: the frame reported is this many steps old
 };
 
 // True (simulator) state of the pelvis, for logs and tests. W = world, B = pelvis.
@@ -58,6 +74,9 @@ class CassieSim {
   void push(const double force_W_N[3], double duration_s);
 
   double time_s() const { return data_->time; }
+  const SimOptions& options() const { return options_; }
+  // True while the pelvis hold acts (hold_pelvis and before hold_release_s).
+  bool holding() const;
   PelvisTruth pelvis_truth() const;
   // Total normal contact force on each foot [N] (left, right), from MuJoCo's contacts.
   void foot_contact_forces(double force_W_N[2][3]) const;
@@ -72,6 +91,7 @@ class CassieSim {
   bool bind(std::string* error);
   void fill_constant_fields(cassie_udp::CassieOut& out) const;
   void apply_external_forces();
+  void set_slide_hold(bool on);
 
   MjModelPtr model_;
   MjDataPtr data_;
@@ -95,6 +115,11 @@ class CassieSim {
   double push_force_W_N_[3] = {};
   double push_until_s_ = -1.0;
   double hold_p_WB_m_[3] = {};
+  int base_joint_ = -1;                // first of the pelvis' joints (3 slides, then the ball)
+  double base_damping_[6] = {};        // the model's own damping of the 6 base dofs
+  bool slide_hold_on_ = false;
+  cassie_udp::CassieOut sensor_history_[kMaxSensorDelaySteps + 1];  // sensor latency ring
+  uint64_t steps_ = 0;
 };
 
 }  // namespace host_sim

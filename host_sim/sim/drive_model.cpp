@@ -34,9 +34,13 @@ double DriveModel::step(double command_joint_Nm, double joint_angle_rad, double 
       p_.motor_torque_limit_Nm);
   const double motor_Nm = std::clamp(core_Nm / p_.gear, -limit, limit);
 
-  applied_motor_Nm_ = delay_[head_];  // pushed kMotorTorqueDelaySamples steps ago
-  delay_[head_] = motor_Nm;
-  head_ = (head_ + 1) % cassie::kMotorTorqueDelaySamples;
+  if (delay_steps_ == 0) {
+    applied_motor_Nm_ = motor_Nm;
+  } else {
+    applied_motor_Nm_ = delay_[head_];  // pushed delay_steps_ steps ago
+    delay_[head_] = motor_Nm;
+    head_ = (head_ + 1) % delay_steps_;
+  }
   return applied_motor_Nm_;
 }
 

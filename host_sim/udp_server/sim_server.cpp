@@ -7,6 +7,8 @@
 
 #include "hal/posix/udp_socket.hpp"
 #include "host_sim/model/cassie_mjcf.hpp"
+#include "host_sim/scenario/scenario.hpp"
+#include "host_sim/scenario/scenario_setup.hpp"
 #include "host_sim/sim/cassie_sim.hpp"
 #include "host_sim/udp_server/reply_faults.hpp"
 #include "host_sim/udp_server/agility_log.hpp"
@@ -28,14 +30,36 @@ class Server {
         stats_(stats),
         faults_(options.loss_probability, options.seed, options.blackout_start_s, options.blackout_end_s) {}
 
-  ~Server() { posix_udp::close_socket(fd_); }
+  ~Server() {
+    posix_udp::close_socket(fd_);
+    if (truth_log_ != nullptr) std::fclose(truth_log_);
+  }
 
   bool set_up(std::string& error) {
-    SimOptions sim_options;
-    sim_options.hold_pelvis = options_.hold_pelvis;
-    sim_ = CassieSim::create(cassie_simulation_mjcf(), sim_options, &error);
+    if (options_.scenario_path.empty() && options_.scenario_lines.empty()) {
+      SimOptions sim_options;
+      sim_options.hold_pelvis = options_.hold_pelvis;
+      sim_ = CassieSim::create(cassie_simulation_mjcf(), sim_options, &error);
+    } else {
+      Scenario scenario;
+      if (!options_.scenario_path.empty() && !load_scenario_file(options_.scenario_path, &scenario, &error)) {
+        return false;
+      }
+      for (const std::string& line : options_.scenario_lines) {
+        if (!parse_scenario(line, "--set", &scenario, &error)) return false;
+      }
+      if (options_.hold_pelvis) scenario.hold_pelvis = true;
+      sim_ = create_scenario_sim(scenario, &error);
+    }
     if (!sim_) return false;
     if (!options_.log_path.empty() && !log_.open(options_.log_path, error)) return false;
+    if (!options_.truth_log_path.empty()) {
+      truth_log_ = std::fopen(options_.truth_log_path.c_str(), "w");
+      if (truth_log_ == nullptr) {
+        error = "cannot write " + options_.truth_log_path;
+        return false;
+      }
+    }
     sockaddr_in local{};
     if (!posix_udp::make_endpoint(options_.address.c_str(), options_.port, local)) {
       error = "bad address '" + options_.address + "'";
@@ -129,6 +153,9 @@ class Server {
     if (faults_.after_blackout(t_before_s)) {
       stats_.max_abs_torque_after_blackout_Nm = std::fmax(stats_.max_abs_torque_after_blackout_Nm, max_abs);
     }
+    // The reply of this step describes the state before it (cassie_sim.hpp): log that state, under
+    // the reply's tick (header steps since the start: one per step in lockstep).
+    if (truth_log_ != nullptr) write_truth(stats_.steps + 1);
     sim_->step(input_, out_);
     ++stats_.steps;
     if (log_.is_open()) log_.write(out_, input_);
@@ -145,6 +172,13 @@ class Server {
     } else {
       ++stats_.send_errors;
     }
+  }
+
+  void write_truth(uint64_t tick) {
+    const PelvisTruth t = sim_->pelvis_truth();
+    std::fprintf(truth_log_, "%llu %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n",
+                 static_cast<unsigned long long>(tick), t.p_WB_m[0], t.p_WB_m[1], t.p_WB_m[2], t.q_WB_wxyz[0],
+                 t.q_WB_wxyz[1], t.q_WB_wxyz[2], t.q_WB_wxyz[3], t.v_WB_W_m_s[0], t.v_WB_W_m_s[1], t.v_WB_W_m_s[2]);
   }
 
   // Reads everything queued; the newest valid command (tried on copies of the header state and
@@ -198,6 +232,7 @@ class Server {
   ReplyFaults faults_;
   std::unique_ptr<CassieSim> sim_;
   AgilityLog log_;
+  std::FILE* truth_log_ = nullptr;
   int fd_ = -1;
   cassie_udp::PacketHeaderState header_;
   cassie_udp::CassieUserIn input_;

@@ -40,6 +40,14 @@ const char* server_usage_text() {
          "  -l FILE              binary log, per step: packed cassie_out (697 B) then packed\n"
          "                       cassie_user_in (58 B) (docs/udp.md)\n"
          "  -q                   no start-up messages (the summary stays)\n"
+         "  --scenario FILE      simulator keys of a scenario file (terrain, hold, IMU noise,\n"
+         "                       mismatch, actuation delay, sensor latency, contact model, ...;\n"
+         "                       docs/simulation.md); events and faults are ignored\n"
+         "  --set 'KEY VALUE..'  one scenario statement, after the file (repeatable), e.g.\n"
+         "                       --set 'actuation_delay_ms 1' --set 'joint_damping_scale 1.5'\n"
+         "  --truth-log FILE     text, per step: the tick of the reply it produces (its packet\n"
+         "                       number, counted without wrap), then the true pelvis position (m),\n"
+         "                       quaternion wxyz and velocity (m/s, world) the reply describes\n"
          "  --steps N            exit after N steps\n"
          "  --seconds S          exit after S seconds of simulated time\n"
          "  --idle-exit S        exit after S wall-clock seconds without a valid packet\n"
@@ -53,7 +61,7 @@ const char* server_usage_text() {
 }
 
 ServerParseResult parse_server_options(int argc, char** argv, ServerOptions& o, std::string& error) {
-  enum : int { kSteps = 1000, kSeconds, kIdleExit, kLoss, kSeed, kBlackout, kHelp };
+  enum : int { kSteps = 1000, kSeconds, kIdleExit, kLoss, kSeed, kBlackout, kHelp, kTruthLog, kScenario, kSet };
   static const option kLong[] = {{"steps", required_argument, nullptr, kSteps},
                                  {"seconds", required_argument, nullptr, kSeconds},
                                  {"idle-exit", required_argument, nullptr, kIdleExit},
@@ -61,6 +69,9 @@ ServerParseResult parse_server_options(int argc, char** argv, ServerOptions& o, 
                                  {"seed", required_argument, nullptr, kSeed},
                                  {"blackout", required_argument, nullptr, kBlackout},
                                  {"help", no_argument, nullptr, kHelp},
+                                 {"truth-log", required_argument, nullptr, kTruthLog},
+                                 {"scenario", required_argument, nullptr, kScenario},
+                                 {"set", required_argument, nullptr, kSet},
                                  {nullptr, 0, nullptr, 0}};
   optind = 1;
   opterr = 0;
@@ -105,6 +116,9 @@ ServerParseResult parse_server_options(int argc, char** argv, ServerOptions& o, 
           ++optind;
         }
         break;
+      case kTruthLog: o.truth_log_path = optarg; break;
+      case kScenario: o.scenario_path = optarg; break;
+      case kSet: o.scenario_lines.push_back(optarg); break;
       case kHelp: return ServerParseResult::kHelp;
       case ':': error = std::string("option ") + argv[optind - 1] + " needs a value"; return ServerParseResult::kError;
       default: error = std::string("unknown option ") + argv[optind - 1]; return ServerParseResult::kError;

@@ -3,6 +3,7 @@
 // server_usage_text() and docs/udp.md.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace host_sim::udp_server {
 
@@ -13,6 +14,12 @@ struct ServerOptions {
   bool hold_pelvis = false;   // -h
   std::string log_path;       // -l FILE: per cycle packed cassie_out (697 B) + packed user_in (58 B)
   bool quiet = false;
+  std::string truth_log_path;
+  // --scenario FILE / --set 'KEY VALUE...': the simulator side of a scenario (terrain, floor
+  // friction, seed, hold, IMU noise, model and simulator mismatch; docs/simulation.md). Events,
+  // faults and the duration are the in-process runner's and are ignored here.
+  std::string scenario_path;
+  std::vector<std::string> scenario_lines;  // --truth-log FILE: the pelvis truth per step (sim_server.hpp)
   // Run limits (0 = none): steps, simulated seconds, wall seconds without a valid packet.
   uint64_t max_steps = 0;
   double max_sim_time_s = 0.0;

@@ -69,6 +69,8 @@ Vec3 foot_position(int leg, double t) {
 
 struct SyntheticRun {
   bool drift_constraint = false;
+  estimation::EkfConfig::DriftReference drift_reference = estimation::EkfConfig{}.drift_reference;
+  double drift_up_Nm = 0.0;  // u of the reference in use
   double seconds = 60.0;
   double stance_rise_rate_m_s = 0.0;  // kinematic error: the foot appears to rise during stance
   // Results.
@@ -88,6 +90,8 @@ void run_synthetic(SyntheticRun& run) {
   g_state = estimation::EkfState{};  // counters too: each run reports its own
   estimation::EkfConfig config;
   config.drift_constraint = run.drift_constraint;
+  config.drift_reference = run.drift_reference;
+  config.drift_up_Nm = config.drift_touchdown_up_Nm = run.drift_up_Nm;
   std::mt19937_64 rng(42);
   std::normal_distribution<double> n01(0.0, 1.0);
   auto noise3 = [&](double sigma) { return Vec3(sigma * n01(rng), sigma * n01(rng), sigma * n01(rng)); };
@@ -124,9 +128,10 @@ void run_synthetic(SyntheticRun& run) {
 
   double sum_v2 = 0.0, sum_rp2 = 0.0;
   int samples = 0;
-  double touchdown_z[2] = {0.0, 0.0};
-  double last_contact_z[2] = {0.0, 0.0};
-  bool was_in_contact[2] = {false, false};
+  // A leg in stance at the start touched down where the initialisation put its contact.
+  double touchdown_z[2] = {g_state.c_W[0].z(), g_state.c_W[1].z()};
+  double last_contact_z[2] = {touchdown_z[0], touchdown_z[1]};
+  bool was_in_contact[2] = {legs[0].in_contact, legs[1].in_contact};
   const int steps = static_cast<int>(run.seconds / kDt);
   for (int k = 0; k < steps; ++k) {
     const double t = k * kDt;
@@ -199,18 +204,62 @@ TEST(ContactEkf, MeetsAccuracyTargetsOnSixtySecondsOfSyntheticStepping) {
 }
 
 TEST(ContactEkf, DriftConstraintStopsTheStanceFootRisingWhereTheUnconstrainedFilterDoesNot) {
-  // Unmodelled compliance: during stance the kinematics report the foot rising at 2 cm/s.
-  SyntheticRun constrained, unconstrained;
-  constrained.seconds = unconstrained.seconds = 8.0;
-  constrained.stance_rise_rate_m_s = unconstrained.stance_rise_rate_m_s = 0.02;
-  constrained.drift_constraint = true;
-  run_synthetic(constrained);
+  // Unmodelled compliance: during stance the kinematics report the foot rising at 2 cm/s. Per
+  // update (the paper's form) the contact may not rise at all; from touchdown (the default) not
+  // more than u/F̄ over the stance.
+  SyntheticRun per_update, touchdown, unconstrained;
+  per_update.seconds = touchdown.seconds = unconstrained.seconds = 8.0;
+  per_update.stance_rise_rate_m_s = touchdown.stance_rise_rate_m_s = unconstrained.stance_rise_rate_m_s = 0.02;
+  per_update.drift_constraint = touchdown.drift_constraint = true;
+  per_update.drift_reference = estimation::EkfConfig::DriftReference::kPreviousUpdate;
+  touchdown.drift_reference = estimation::EkfConfig::DriftReference::kTouchdown;
+  touchdown.drift_up_Nm = estimation::EkfConfig{}.drift_touchdown_up_Nm;
+  run_synthetic(per_update);
+  run_synthetic(touchdown);
   run_synthetic(unconstrained);
-  std::printf("\n  worst rise of a stance contact estimate: constrained %.2e m, unconstrained %.2e m\n",
-              constrained.worst_stance_rise_m, unconstrained.worst_stance_rise_m);
-  CHECK(constrained.worst_stance_rise_m <= 1e-12);  // eq. (contactcons): Δc_z ≤ 0
-  CHECK(unconstrained.worst_stance_rise_m > 1e-3);
-  CHECK(constrained.counters.constrained_updates > 0);
+  std::printf("\n  worst rise of a stance contact estimate: per update %.2e m, from touchdown %.2e m, "
+              "unconstrained %.2e m (constrained updates %u / %u, QP failures %u / %u)\n",
+              per_update.worst_stance_rise_m, touchdown.worst_stance_rise_m, unconstrained.worst_stance_rise_m,
+              per_update.counters.constrained_updates, touchdown.counters.constrained_updates,
+              per_update.counters.qp_failures, touchdown.counters.qp_failures);
+  CHECK(per_update.worst_stance_rise_m <= 1e-12);  // eq. (contactcons): Δc_z ≤ 0 per update
+  CHECK(touchdown.worst_stance_rise_m <= touchdown.drift_up_Nm / 160.0 + 1e-12);
+  CHECK(unconstrained.worst_stance_rise_m > 2.0 * touchdown.drift_up_Nm / 160.0);
+  CHECK(per_update.counters.constrained_updates > 0);
+  CHECK(touchdown.counters.constrained_updates > 0);
+}
+
+// The drift bound's forms over 60 s of synthetic stepping (EKF_SECONDS to change): height error
+// at the end and velocity RMS error, without it, per update (the paper's literal form) and from
+// touchdown (with the paper's upper bound 0 and symmetric). One-sided forms ratchet the height
+// down; the default (from touchdown, symmetric) must not.
+TEST(ContactEkf, DriftBoundFromTouchdownDoesNotRatchetTheHeight) {
+  const double seconds = std::getenv("EKF_SECONDS") != nullptr ? std::atof(std::getenv("EKF_SECONDS")) : 60.0;
+  SyntheticRun off, per_update, touchdown, symmetric;
+  off.seconds = per_update.seconds = touchdown.seconds = symmetric.seconds = seconds;
+  per_update.drift_constraint = touchdown.drift_constraint = symmetric.drift_constraint = true;
+  per_update.drift_reference = estimation::EkfConfig::DriftReference::kPreviousUpdate;
+  touchdown.drift_reference = symmetric.drift_reference = estimation::EkfConfig::DriftReference::kTouchdown;
+  symmetric.drift_up_Nm = estimation::EkfConfig{}.drift_touchdown_up_Nm;  // the default form
+  touchdown.drift_up_Nm = 0.0;                                               // the paper's sign bound
+  run_synthetic(off);
+  run_synthetic(per_update);
+  run_synthetic(touchdown);
+  run_synthetic(symmetric);
+  std::printf("\n  synthetic stepping %.0f s, height error at the end / velocity RMS / constrained updates:\n"
+              "    no bound                              %+.4f m  %.4f m/s  %u\n"
+              "    per update (paper)                    %+.4f m  %.4f m/s  %u\n"
+              "    from touchdown, u = 0 (paper's sign)  %+.4f m  %.4f m/s  %u\n"
+              "    from touchdown, u = b (default)       %+.4f m  %.4f m/s  %u\n",
+              seconds, off.height_error_end, off.velocity_rms, off.counters.constrained_updates,
+              per_update.height_error_end, per_update.velocity_rms, per_update.counters.constrained_updates,
+              touchdown.height_error_end, touchdown.velocity_rms, touchdown.counters.constrained_updates,
+              symmetric.height_error_end, symmetric.velocity_rms, symmetric.counters.constrained_updates);
+  CHECK(per_update.height_error_end < -0.05);  // the ratchet this form avoids is real
+  CHECK(symmetric.counters.constrained_updates > 0);  // the bound does act
+  CHECK(std::fabs(symmetric.height_error_end) < 0.01);
+  CHECK(symmetric.velocity_rms < 0.03);
+  UNSIGNED_LONGS_EQUAL(0, symmetric.counters.qp_failures);
 }
 
 namespace {
@@ -238,9 +287,10 @@ void prepare_single_update(estimation::EkfConfig& config, estimation::LegMeasure
 // The paper's QP over the whole 21-dimensional correction, built from the prior covariance and the
 // H, y, R the filter used (left in the workspace), solved by the general QP solver:
 //   min δxᵀ(P⁻¹ + HᵀR⁻¹H)δx − 2 yᵀR⁻¹H δx  s.t. eq. (contactcons) on the legs the update used.
-estimation::ErrorVector full_qp_correction(const estimation::EkfConfig& config, const estimation::Covariance& P_prior,
+estimation::ErrorVector full_qp_correction(const estimation::EkfConfig& config, const estimation::EkfState& prior,
                                            const estimation::LegMeasurement (&legs)[2],
                                            const estimation::EkfUpdateReport& report) {
+  const estimation::Covariance& P_prior = prior.P;
   static qp::QpProblem<21, 0> full;
   static qp::QpWorkspace<21, 0> full_workspace;
   static qp::QpSolution<21, 0> full_solution;
@@ -256,9 +306,15 @@ estimation::ErrorVector full_qp_correction(const estimation::EkfConfig& config, 
   for (int leg = 0; leg < 2; ++leg) {
     if (!report.leg_used[leg]) continue;
     const int k = estimation::contact_index(leg);
-    const double xy = config.drift_a_Nm / legs[leg].force_norm_N;
-    full.lower.segment<3>(k) << -xy, -xy, -config.drift_b_Nm / legs[leg].force_norm_N;
-    full.upper.segment<3>(k) << xy, xy, 0.0;
+    const double F = legs[leg].force_norm_N;
+    const bool touchdown = config.drift_reference == estimation::EkfConfig::DriftReference::kTouchdown;
+    const double a = touchdown ? config.drift_touchdown_a_Nm : config.drift_a_Nm;
+    const double b = touchdown ? config.drift_touchdown_b_Nm : config.drift_b_Nm;
+    const double u = touchdown ? config.drift_touchdown_up_Nm : config.drift_up_Nm;
+    // Box on c⁺ − c_ref; as a box on δc = c⁺ − c⁻ it moves by c_ref − c⁻ (zero per update).
+    const Vec3 shift = touchdown ? Vec3(prior.c_touchdown_W[leg] - prior.c_W[leg]) : Vec3::Zero();
+    full.lower.segment<3>(k) = Vec3(-a / F, -a / F, -b / F) + shift;
+    full.upper.segment<3>(k) = Vec3(a / F, a / F, u / F) + shift;
   }
   qp::QpConfig qp_config;
   CHECK(qp::solve_qp(full, qp_config, full_workspace, full_solution) == qp::QpStatus::kOptimal);
@@ -268,54 +324,81 @@ estimation::ErrorVector full_qp_correction(const estimation::EkfConfig& config, 
 
 TEST(ContactEkf, InactiveDriftBoundGivesExactlyTheEkfUpdate) {
   // With the bound on but not binding, the update must be the standard EKF update — and the
-  // paper's full QP, solved independently, must agree with K y to rounding.
-  estimation::EkfConfig config;
-  estimation::LegMeasurement legs[2];
-  estimation::ImuMeasurement imu;
-  prepare_single_update(config, legs, imu);
-  config.drift_constraint = true;
-  config.drift_a_Nm = config.drift_b_Nm = 1e6;  // x, y and downward bounds far away
-  // Find a measurement whose unconstrained correction happens to satisfy Δc_z ≤ 0 (the only bound
-  // left): feet measured a little lower or higher, on copies of the same prior state.
-  const estimation::EkfState prior = g_state;
-  const estimation::Covariance P_prior = prior.P;
-  estimation::EkfUpdateReport report;
-  bool found = false;
-  for (int i = 0; i < 41 && !found; ++i) {
-    estimation::LegMeasurement shifted[2] = {legs[0], legs[1]};
-    for (estimation::LegMeasurement& m : shifted) m.p_IC_I.z() += 0.0005 * (i - 20);
-    g_state = prior;
-    CHECK(estimation::ekf_update(config, imu, shifted, g_state, g_workspace, &report) == estimation::EkfStatus::kOk);
-    found = !report.constrained && (report.leg_used[0] || report.leg_used[1]);
+  // paper's full QP, solved independently, must agree with K y to rounding. Both references.
+  for (const auto reference : {estimation::EkfConfig::DriftReference::kPreviousUpdate,
+                               estimation::EkfConfig::DriftReference::kTouchdown}) {
+    estimation::EkfConfig config;
+    estimation::LegMeasurement legs[2];
+    estimation::ImuMeasurement imu;
+    prepare_single_update(config, legs, imu);
+    config.drift_constraint = true;
+    config.drift_reference = reference;
+    // x, y and downward bounds far away
+    config.drift_a_Nm = config.drift_b_Nm = config.drift_touchdown_a_Nm = config.drift_touchdown_b_Nm = 1e6;
+    // From touchdown: a touchdown point 1 cm above the contact leaves the upper bound slack too.
+    for (int leg = 0; leg < 2; ++leg) g_state.c_touchdown_W[leg] = g_state.c_W[leg] + Vec3(0.0, 0.0, 0.01);
+    // Find a measurement whose unconstrained correction happens to satisfy the upper z bound (the
+    // only one left): feet measured a little lower or higher, on copies of the same prior state.
+    const estimation::EkfState prior = g_state;
+    estimation::EkfUpdateReport report;
+    bool found = false;
+    for (int i = 0; i < 41 && !found; ++i) {
+      estimation::LegMeasurement shifted[2] = {legs[0], legs[1]};
+      for (estimation::LegMeasurement& m : shifted) m.p_IC_I.z() += 0.0005 * (i - 20);
+      g_state = prior;
+      CHECK(estimation::ekf_update(config, imu, shifted, g_state, g_workspace, &report) == estimation::EkfStatus::kOk);
+      found = !report.constrained && (report.leg_used[0] || report.leg_used[1]);
+    }
+    CHECK_TEXT(found, "no offset gave a non-binding drift bound");
+    CHECK(report.applied_dx == report.unconstrained_dx);
+    const estimation::ErrorVector full = full_qp_correction(config, prior, legs, report);
+    const double scale = report.unconstrained_dx.cwiseAbs().maxCoeff();
+    CHECK((full - report.unconstrained_dx).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + scale));
   }
-  CHECK_TEXT(found, "no offset gave a non-binding drift bound");
-  CHECK(report.applied_dx == report.unconstrained_dx);
-  const estimation::ErrorVector full = full_qp_correction(config, P_prior, legs, report);
-  const double scale = report.unconstrained_dx.cwiseAbs().maxCoeff();
-  CHECK((full - report.unconstrained_dx).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + scale));
 }
 
 TEST(ContactEkf, ReducedQpMatchesThePapersFullQp) {
   // The update solves a 6-variable QP on the contact coordinates (see contact_ekf.hpp). Compare
   // with the paper's QP over the whole 21-dimensional correction, built directly from P⁻, H, R
-  // and solved by the same QP solver: min δxᵀ(P⁻¹ + HᵀR⁻¹H)δx − 2 yᵀR⁻¹H δx, box on δc.
-  estimation::EkfConfig config;
-  estimation::LegMeasurement legs[2];
-  estimation::ImuMeasurement imu;
-  prepare_single_update(config, legs, imu);
-  config.drift_constraint = true;
-  legs[0].p_IC_I.z() += 0.004;  // a measured rise that the bound will clip
-  legs[1].p_IC_I.z() += 0.004;
-  const estimation::Covariance P_prior = g_state.P;
-  estimation::EkfUpdateReport report;
-  CHECK(estimation::ekf_update(config, imu, legs, g_state, g_workspace, &report) == estimation::EkfStatus::kOk);
-  CHECK(report.constrained);
+  // and solved by the same QP solver: min δxᵀ(P⁻¹ + HᵀR⁻¹H)δx − 2 yᵀR⁻¹H δx, box on δc (per
+  // update: the paper's; from touchdown: shifted by the displacement already made).
+  for (const auto reference : {estimation::EkfConfig::DriftReference::kPreviousUpdate,
+                               estimation::EkfConfig::DriftReference::kTouchdown}) {
+    estimation::EkfConfig config;
+    estimation::LegMeasurement legs[2];
+    estimation::ImuMeasurement imu;
+    prepare_single_update(config, legs, imu);
+    config.drift_constraint = true;
+    config.drift_reference = reference;
+    legs[0].p_IC_I.z() += 0.004;  // a measured rise that the bound will clip
+    legs[1].p_IC_I.z() += 0.004;
+    // From touchdown the contact has already moved by noise: make that visible in the shift.
+    for (int leg = 0; leg < 2; ++leg) g_state.c_touchdown_W[leg] += Vec3(0.001, -0.002, 0.0005);
+    const estimation::EkfState prior = g_state;
+    estimation::EkfUpdateReport report;
+    CHECK(estimation::ekf_update(config, imu, legs, g_state, g_workspace, &report) == estimation::EkfStatus::kOk);
+    CHECK(report.constrained);
 
-  const estimation::ErrorVector full_x = full_qp_correction(config, P_prior, legs, report);
-  const double difference = (full_x - report.applied_dx).cwiseAbs().maxCoeff();
-  std::printf("\n  reduced vs full QP: max |difference| %.2e (correction size %.2e)\n", difference,
-              report.applied_dx.cwiseAbs().maxCoeff());
-  CHECK(difference < 1e-9);
+    const estimation::ErrorVector full_x = full_qp_correction(config, prior, legs, report);
+    const double difference = (full_x - report.applied_dx).cwiseAbs().maxCoeff();
+    std::printf("\n  reduced vs full QP (%s): max |difference| %.2e (correction size %.2e)\n",
+                reference == estimation::EkfConfig::DriftReference::kTouchdown ? "from touchdown" : "per update",
+                difference, report.applied_dx.cwiseAbs().maxCoeff());
+    CHECK(difference < 1e-9);
+    // The stance contacts end inside the box around their reference.
+    for (int leg = 0; leg < 2; ++leg) {
+      if (!report.leg_used[leg]) continue;
+      Vec3 lo, hi;
+      estimation::drift_bounds(config, legs[leg].force_norm_N, lo, hi);
+      const Vec3 ref = reference == estimation::EkfConfig::DriftReference::kTouchdown ? prior.c_touchdown_W[leg]
+                                                                                       : prior.c_W[leg];
+      const Vec3 moved = g_state.c_W[leg] - ref;
+      for (int i = 0; i < 3; ++i) {
+        CHECK(moved(i) >= lo(i) - 1e-12);
+        CHECK(moved(i) <= hi(i) + 1e-12);
+      }
+    }
+  }
 }
 
 TEST(ContactEkf, RejectsNonFiniteInputsWithoutTouchingTheState) {

@@ -47,6 +47,7 @@ struct EstimatorStats {
   uint32_t lost_frame_ticks = 0;   // source ticks bridged without a frame (propagated over, IMU held)
   uint32_t repeated_frames = 0;    // runs on a frame of the same tick as the previous run (skipped)
   uint32_t gap_restarts = 0;       // gaps beyond kMaxBridgedTicks: the filter started again
+  uint32_t no_contact_resets = 0;  // covariance limit reached without contacts: re-initialised, no fault
 };
 
 // Time step (estimator_run): dt = (frame.source_tick − previous run's source_tick) × 500 µs, so
@@ -57,7 +58,14 @@ struct EstimatorStats {
 // tick count that went backwards, re-initialises the filter from the frame after it.
 constexpr uint32_t kMaxBridgedTicks = 20;
 
-enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged };
+// kNoContactReset: no leg in contact for kNoContactRuns or more (a held or lifted robot), and
+// the filter's covariance passed its divergence limits with a finite state. Without contacts
+// only the IMU drives the filter, so position, velocity and (through the unobserved gyro bias)
+// heading and tilt are expected to grow uncertain without bound: that is the filter being honest,
+// not a divergence. The filter is re-initialised from the IMU's attitude on the next run and no
+// fault is raised. A non-finite state is a divergence with or without contacts.
+enum class EstimatorResult : uint8_t { kOk, kWaiting, kRejected, kDiverged, kNoContactReset };
+constexpr uint32_t kNoContactRuns = 250;  // 0.5 s at 500 Hz (jpreher: reset after 0.5 s without contact)
 
 void estimator_reset();
 // One run. kDiverged: the filter was reset and the caller must raise Fault::kEstimatorDivergence.

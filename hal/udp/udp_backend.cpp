@@ -202,6 +202,8 @@ Status read_sensors(SensorFrame& frame) {
   frame.sequence = ++g_frame_sequence;
   frame.receive_time_us = g_frame_time_us;
   frame.source_tick = g_source_tick;
+  frame.link_counter = g_header.seq_num_in_last;
+  frame.has_link_counter = true;
   return Status::kOk;
 }
 

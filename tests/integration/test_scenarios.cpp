@@ -160,3 +160,29 @@ TEST(Scenarios, AnUnstableSimulationStopsWithAClearError) {
                  error.find("non-finite") != std::string::npos,
              error.c_str());
 }
+
+// issue 21 item 5 closed loop: frozen frames and the radio's switches.
+TEST(Scenarios, FrozenFramesStopTheMotors) {
+  // Frozen from 0.5 s: the 200th identical frame at ≈ 0.600 s; frames past it are not used, so
+  // the stale limit follows 10 ms later. Stopped in between, the stop is the frozen fault's.
+  host_sim::RunResult r = run_closed_loop(load("frozen_frames", 0.595));
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  r = run_closed_loop(load("frozen_frames", 0.605));
+  CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
+  UNSIGNED_LONGS_EQUAL(1, faults(r, fw::Fault::kSensorFrozen));
+  UNSIGNED_LONGS_EQUAL(0, faults(r, fw::Fault::kSensorStale));
+  CHECK(r.supervisor.last_fault == fw::Fault::kSensorFrozen);
+  CHECK(r.input.rejected_frozen > 0);
+}
+
+TEST(Scenarios, SbRecoversFromDampingAndAPartialSaStops) {
+  host_sim::Scenario s = load("operator_sb", 1.4);
+  host_sim::RunResult r = run_closed_loop(s);
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  UNSIGNED_LONGS_EQUAL(1, r.supervisor.operator_stops);
+  UNSIGNED_LONGS_EQUAL(1, r.supervisor.operator_resets);
+  UNSIGNED_LONGS_EQUAL(4, r.supervisor.mode_changes);  // STARTUP→RUN→DAMPING→STARTUP→RUN
+  r = run_closed_loop(load("operator_sb"));
+  CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
+  UNSIGNED_LONGS_EQUAL(1, faults(r, fw::Fault::kEStop));
+}

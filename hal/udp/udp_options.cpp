@@ -54,7 +54,7 @@ const char* usage_text() {
          "  -q, --quiet                no start-up / connection messages (the report stays)\n"
          "  -e, --estimate-log FILE    one text line per new estimate: source tick, pelvis\n"
          "                             position (m), quaternion wxyz, velocity (m/s, world)\n"
-         "      --help                 this text\n"
+         "  -h, --help                 this text\n"
          "On exit the firmware report is printed, then one line of link statistics:\n"
          "  udp: ticks=N sent=N resent=N received=N accepted=N wrong_size=N non_boolean=N\n"
          "       foreign=N superseded=N timeouts=N late_ticks=N in_order=N repeated=N lost=N\n"
@@ -74,11 +74,12 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
       {"quiet", no_argument, nullptr, 'q'},                {"help", no_argument, nullptr, kHelpOption},
       {"estimate-log", required_argument, nullptr, 'e'},
       {nullptr, 0, nullptr, 0}};
-  optind = 1;
+  optind = 0;  // 0, not 1: GNU getopt then also drops its pointer into the previous argv (found by fuzzing: a
+              // second parse after one stopped inside "-ab" grouped options read freed memory)
   opterr = 0;
   for (;;) {
     int long_index = -1;
-    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:qe:", kLong, &long_index);
+    const int c = getopt_long(argc, argv, ":a:p:b:c:rt:d:n:qhe:", kLong, &long_index);
     if (c == -1) break;
     unsigned long long value = 0;
     double seconds = 0.0;
@@ -110,6 +111,7 @@ ParseResult parse_options(int argc, char** argv, Options& options, char* error, 
         break;
       case 'q': options.quiet = true; break;
       case 'e': ok = copy_address(optarg, options.estimate_log_path, sizeof options.estimate_log_path); break;
+      case 'h':
       case kHelpOption: return ParseResult::kHelp;
       case ':':
         std::snprintf(error, error_size, "option %s needs a value", argv[optind - 1]);

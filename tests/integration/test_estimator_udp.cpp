@@ -214,9 +214,10 @@ TEST_GROUP(EstimatorUdp) {
   }
 };
 
-// Lockstep, every reply delivered, and with 5 % of the replies dropped by the server (the
-// firmware's frames then skip ticks, counted from the packet header): the estimate tracks the truth.
-TEST(EstimatorUdp, LockstepEstimateTracksTheSimulatorTruthWithAndWithoutLostReplies) {
+// Lockstep, every reply delivered, with 5 % of the replies dropped by the server (the firmware's
+// frames then skip ticks, counted from the packet header), and against a mismatched simulator:
+// the estimate tracks the truth.
+TEST(EstimatorUdp, LockstepEstimateTracksTheSimulatorTruthWithLostRepliesAndAMismatchedSimulator) {
   const double seconds = 0.5, window_s = 0.35;
   const Comparison clean = run_and_compare({}, seconds, window_s);
   const Comparison lossy = run_and_compare({"--loss", "0.05", "--seed", "7"}, seconds, window_s);
@@ -226,6 +227,17 @@ TEST(EstimatorUdp, LockstepEstimateTracksTheSimulatorTruthWithAndWithoutLostRepl
               clean.tilt_max_deg, clean.velocity_rms_m_s, clean.velocity_max_m_s, clean.speed_max_m_s);
   std::printf("  with 5 %% reply loss: tilt max %.3f deg, velocity RMS %.4f m/s, max %.4f m/s over %d estimates\n",
               lossy.tilt_max_deg, lossy.velocity_rms_m_s, lossy.velocity_max_m_s, lossy.compared);
+  // A simulator unlike ours the way others are (--set, docs/simulation.md): a frame one step staler
+  // (the reference simulator's), 1 ms actuation delay, joint damping × 1.5. The truth is logged
+  // for the state the fresh frame would describe, so the stale frame adds its 0.5 ms of motion.
+  const Comparison mismatched = run_and_compare({"--set", "sensor_delay_steps 1", "--set", "actuation_delay_ms 1",
+                                                 "--set", "joint_damping_scale 1.5"},
+                                                seconds, window_s);
+  std::printf("  against a mismatched simulator: tilt max %.3f deg, velocity RMS %.4f m/s over %d estimates\n",
+              mismatched.tilt_max_deg, mismatched.velocity_rms_m_s, mismatched.compared);
+  CHECK(mismatched.compared > 170);
+  CHECK(mismatched.tilt_max_deg < 0.1);
+  CHECK(mismatched.velocity_rms_m_s < 0.02);
   CHECK(clean.compared > 170);
   CHECK(lossy.compared > 100);
   CHECK(clean.speed_max_m_s > 2.0);  // the pelvis really moves

@@ -164,18 +164,22 @@ struct ReplayResult {
 // the newest), with the frames' arrival times `time_us(k)` and frames for which `lost(k)` is true
 // withheld.
 template <typename TimeFn, typename LostFn>
-ReplayResult replay(const Recording& rec, TimeFn time_us, LostFn lost) {
+ReplayResult replay(const Recording& rec, TimeFn time_us, LostFn lost, bool tick_from_arrival = false) {
   fw::estimator_reset();
   fw::ImuAccumulator imu;
   ReplayResult r;
   hal::SensorFrame latest;
+  size_t latest_k = 0;
   bool have = false;
   double e2 = 0.0;
   int n = 0;
   for (size_t k = 0; k < rec.frames.size(); ++k) {
     if (!lost(k)) {
       latest = rec.frames[k];
+      latest_k = k;
       latest.receive_time_us = time_us(k);
+      // The old clock, for comparison: Δt from the arrival times.
+      if (tick_from_arrival) latest.source_tick = static_cast<uint32_t>(std::llround(latest.receive_time_us / 500.0));
       fw::imu_accumulate(imu, latest.imu);
       have = true;
     }
@@ -184,7 +188,7 @@ ReplayResult replay(const Recording& rec, TimeFn time_us, LostFn lost) {
     if (fw::estimator_run(latest, imu, e) != fw::EstimatorResult::kOk) continue;
     r.estimates.push_back(e);
     ++r.runs;
-    const host_sim::PelvisTruth& t = rec.truth[latest.source_tick - 1];
+    const host_sim::PelvisTruth& t = rec.truth[latest_k];
     if (k < 1000) continue;
     for (int i = 0; i < 3; ++i) e2 += std::pow(e.v_WB_W_m_s[i] - t.v_WB_W_m_s[i], 2);
     ++n;
@@ -206,8 +210,13 @@ TEST(EstimatorStage, SameFramesAtDifferentWallClockRatesGiveTheSameEstimate) {
   const ReplayResult slow = replay(rec, [](size_t k) { return static_cast<uint32_t>(1500 * k); }, never_lost);
   const ReplayResult fast = replay(
       rec, [](size_t k) { return static_cast<uint32_t>(135 * k + (k * 7919) % 400); }, never_lost);
-  std::printf("\n  moving held pelvis: velocity RMS error %.4f m/s over %u runs\n", nominal.velocity_rms_m_s,
-              nominal.runs);
+  // What the receive clock gave: the same frames at 2 x real time, Δt from their arrival.
+  const ReplayResult old_clock = replay(
+      rec, [](size_t k) { return static_cast<uint32_t>(250 * k); }, never_lost, true);
+  std::printf("\n  moving held pelvis: velocity RMS error %.4f m/s over %u runs (timed by arrival at 2 x real "
+              "time: %.4f m/s)\n",
+              nominal.velocity_rms_m_s, nominal.runs, old_clock.velocity_rms_m_s);
+  CHECK(old_clock.velocity_rms_m_s > nominal.velocity_rms_m_s);
   CHECK(nominal.runs > 900);
   LONGS_EQUAL(nominal.estimates.size(), slow.estimates.size());
   LONGS_EQUAL(nominal.estimates.size(), fast.estimates.size());

@@ -37,7 +37,9 @@ struct Accuracy {
 // Default scenario: the walking scenario once it exists, else the held robot pushed about.
 std::string scenario_path() {
   if (const char* env = std::getenv("EST_SCENARIO")) return env;
-  if (std::ifstream("host_sim/scenarios/walking.scn").good()) return "host_sim/scenarios/walking.scn";
+  for (const char* walking : {"host_sim/scenarios/walking.scn", "host_sim/scenarios/walk.scn"}) {
+    if (std::ifstream(walking).good()) return walking;
+  }
   return "host_sim/scenarios/push.scn";
 }
 
@@ -45,7 +47,8 @@ Accuracy measure(const std::string& path, double seconds, const estimation::EkfC
   host_sim::Scenario scenario;
   std::string error;
   CHECK_TEXT(host_sim::load_scenario_file(path, &scenario, &error), error.c_str());
-  if (seconds > 0.0) scenario.duration_s = seconds;
+  // make test: at most 10 s of the scenario (three runs); EST_SECONDS for the long comparison.
+  scenario.duration_s = seconds > 0.0 ? seconds : std::fmin(scenario.duration_s, 10.0);
   std::string log;
   host_sim::RunOptions options;
   options.log_text = &log;

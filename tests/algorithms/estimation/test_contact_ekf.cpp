@@ -284,6 +284,17 @@ void prepare_single_update(estimation::EkfConfig& config, estimation::LegMeasure
   config = estimation::EkfConfig{};
 }
 
+constexpr estimation::EkfConfig::DriftReference kReferences[] = {
+    estimation::EkfConfig::DriftReference::kPreviousUpdate, estimation::EkfConfig::DriftReference::kTouchdown};
+
+// prepare_single_update with the drift bound on, from `reference`.
+void prepare_bounded_update(estimation::EkfConfig::DriftReference reference, estimation::EkfConfig& config,
+                            estimation::LegMeasurement (&legs)[2], estimation::ImuMeasurement& imu) {
+  prepare_single_update(config, legs, imu);
+  config.drift_constraint = true;
+  config.drift_reference = reference;
+}
+
 // The paper's QP over the whole 21-dimensional correction, built from the prior covariance and the
 // H, y, R the filter used (left in the workspace), solved by the general QP solver:
 //   min δxᵀ(P⁻¹ + HᵀR⁻¹H)δx − 2 yᵀR⁻¹H δx  s.t. eq. (contactcons) on the legs the update used.
@@ -325,14 +336,11 @@ estimation::ErrorVector full_qp_correction(const estimation::EkfConfig& config, 
 TEST(ContactEkf, InactiveDriftBoundGivesExactlyTheEkfUpdate) {
   // With the bound on but not binding, the update must be the standard EKF update — and the
   // paper's full QP, solved independently, must agree with K y to rounding. Both references.
-  for (const auto reference : {estimation::EkfConfig::DriftReference::kPreviousUpdate,
-                               estimation::EkfConfig::DriftReference::kTouchdown}) {
+  for (const auto reference : kReferences) {
     estimation::EkfConfig config;
     estimation::LegMeasurement legs[2];
     estimation::ImuMeasurement imu;
-    prepare_single_update(config, legs, imu);
-    config.drift_constraint = true;
-    config.drift_reference = reference;
+    prepare_bounded_update(reference, config, legs, imu);
     // x, y and downward bounds far away
     config.drift_a_Nm = config.drift_b_Nm = config.drift_touchdown_a_Nm = config.drift_touchdown_b_Nm = 1e6;
     // From touchdown: a touchdown point 1 cm above the contact leaves the upper bound slack too.
@@ -362,14 +370,11 @@ TEST(ContactEkf, ReducedQpMatchesThePapersFullQp) {
   // with the paper's QP over the whole 21-dimensional correction, built directly from P⁻, H, R
   // and solved by the same QP solver: min δxᵀ(P⁻¹ + HᵀR⁻¹H)δx − 2 yᵀR⁻¹H δx, box on δc (per
   // update: the paper's; from touchdown: shifted by the displacement already made).
-  for (const auto reference : {estimation::EkfConfig::DriftReference::kPreviousUpdate,
-                               estimation::EkfConfig::DriftReference::kTouchdown}) {
+  for (const auto reference : kReferences) {
     estimation::EkfConfig config;
     estimation::LegMeasurement legs[2];
     estimation::ImuMeasurement imu;
-    prepare_single_update(config, legs, imu);
-    config.drift_constraint = true;
-    config.drift_reference = reference;
+    prepare_bounded_update(reference, config, legs, imu);
     legs[0].p_IC_I.z() += 0.004;  // a measured rise that the bound will clip
     legs[1].p_IC_I.z() += 0.004;
     // From touchdown the contact has already moved by noise: make that visible in the shift.

@@ -29,13 +29,16 @@ SupervisorState g_supervisor;
 Estimate g_estimate;
 ImuAccumulator g_imu_since_estimate;
 hal::CommandFrame g_command;
-uint32_t g_measured_time_us = 0;  // receive time of the last accepted frame whose measurements changed
+uint32_t g_measured_source_tick = 0;  // source tick of the last accepted frame whose measurements changed
 
 // Plausibility of the incoming frame, and its encoders' continuity with the last accepted one.
 FrameCheck classify_incoming(const FirmwareConfig& config) {
   FrameCheck check = validate_sensor_frame(g_incoming, config.validation);
   if (check == FrameCheck::kValid && g_have_valid_frame) {
-    const double dt_s = 1e-6 * static_cast<double>(hal::elapsed_us(g_measured_time_us, g_incoming.receive_time_us));
+    // Measurement time from the source's tick count, as the estimator's (never the receive clock:
+    // a lockstep simulator's frames arrive faster or slower than real time).
+    const double dt_s = 1e-6 * hal::kSourceTickPeriod_us *
+                        static_cast<double>(g_incoming.source_tick - g_measured_source_tick);  // wrap-safe
     check = check_encoder_continuity(g_latest_valid, g_incoming, dt_s, config.validation);
   }
   return check;
@@ -58,7 +61,7 @@ void count_rejection(FrameCheck check) {
 // counter not advancing): returns false (frame not used) once the frozen limit is reached.
 bool frame_is_fresh(const FirmwareConfig& config) {
   if (!g_have_valid_frame) {
-    g_measured_time_us = g_incoming.receive_time_us;
+    g_measured_source_tick = g_incoming.source_tick;
     return true;
   }
   const bool identical = same_measurements(g_latest_valid, g_incoming);
@@ -69,7 +72,7 @@ bool frame_is_fresh(const FirmwareConfig& config) {
   const bool frozen = g_input.consecutive_identical >= config.validation.frozen_identical_frames ||
                       g_input.consecutive_counter_stuck >= config.validation.frozen_counter_frames;
   if (!frozen) {
-    if (!identical) g_measured_time_us = g_incoming.receive_time_us;
+    if (!identical) g_measured_source_tick = g_incoming.source_tick;
     return true;
   }
   if (g_input.consecutive_identical == config.validation.frozen_identical_frames ||
@@ -212,7 +215,7 @@ void firmware_init() {
   estimator_reset();
   g_have_valid_frame = false;
   g_estop_engaged = false;
-  g_measured_time_us = 0;
+  g_measured_source_tick = 0;
   g_latest_valid = hal::SensorFrame{};
   g_command = hal::CommandFrame{};
   g_scheduler = Scheduler(kTasks, kTaskCount, firmware_config().scheduler, kTaskClock, on_task_overrun_fault);

@@ -66,7 +66,8 @@ FrameCheck validate_sensor_frame(const hal::SensorFrame& frame, const SensorVali
 
 // Continuity of the encoders between the last accepted frame and a new one that passed
 // validate_sensor_frame (kValid or kEncoderJump), dt_s apart: the time since `previous`'s
-// measurements were taken (for a run of identical frames, since the first of them).
+// measurements were taken (for a run of identical frames, since the first of them; the firmware
+// takes it from SensorFrame::source_tick).
 FrameCheck check_encoder_continuity(const hal::SensorFrame& previous, const hal::SensorFrame& frame, double dt_s,
                                     const SensorValidationConfig& config);
 

@@ -231,7 +231,7 @@ const hal::SensorFrame& firmware_latest_valid_frame() { return g_latest_valid; }
 const Estimate& firmware_estimate() { return g_estimate; }
 
 void firmware_report() {
-  char storage[160];
+  char storage[320];  // the fault line: 11 faults with their names and counts
   TextBuffer line(storage, sizeof storage);
   const SchedulerState& s = g_scheduler.state();
   line.text("ticks ").uint(s.tick).text("  tick overruns ").uint(s.tick_overruns).text("  worst tick ")

@@ -305,13 +305,20 @@ std::string summary_json(const Scenario& scenario, const RunResult& r) {
                                      : json_string(fw::fault_name(r.supervisor.last_fault));
   field("supervisor", "{\"final_mode\": " + json_string(fw::mode_name(r.supervisor.mode)) +
                           ", \"mode_changes\": " + std::to_string(r.supervisor.mode_changes) +
-                          ", \"last_fault\": " + last_fault + ", \"fault_counts\": " + faults + "}");
+                          ", \"last_fault\": " + last_fault + ", \"operator_stops\": " +
+                          std::to_string(r.supervisor.operator_stops) + ", \"operator_resets\": " +
+                          std::to_string(r.supervisor.operator_resets) + ", \"fault_counts\": " + faults + "}");
   field("frames", "{\"accepted\": " + std::to_string(r.input.frames_accepted) +
                       ", \"rejected\": " + std::to_string(r.input.frames_rejected) +
                       ", \"rejected_non_finite\": " + std::to_string(r.input.rejected_non_finite) +
                       ", \"rejected_out_of_range\": " + std::to_string(r.input.rejected_out_of_range) +
                       ", \"rejected_imu\": " + std::to_string(r.input.rejected_imu) +
                       ", \"ticks_without_frame\": " + std::to_string(r.input.ticks_without_frame) +
+                      ", \"rejected_encoder_jump\": " + std::to_string(r.input.rejected_encoder_jump) +
+                      ", \"rejected_aux\": " + std::to_string(r.input.rejected_aux) +
+                      ", \"rejected_frozen\": " + std::to_string(r.input.rejected_frozen) +
+                      ", \"ticks_waiting_for_link\": " + std::to_string(r.input.ticks_waiting_for_link) +
+                      ", \"frames_not_ready\": " + std::to_string(r.input.frames_not_ready) +
                       ", \"dropped_by_scenario\": " + std::to_string(r.frames_dropped) + "}");
   field("commands", "{\"sent\": " + std::to_string(r.output.commands_sent) +
                         ", \"clamped\": " + std::to_string(r.output.commands_clamped) +

@@ -8,6 +8,7 @@
 #include "hal/posix/udp_socket.hpp"
 #include "host_sim/model/cassie_mjcf.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "host_sim/scenario/scenario_player.hpp"
 #include "host_sim/scenario/scenario_setup.hpp"
 #include "host_sim/sim/cassie_sim.hpp"
 #include "host_sim/udp_server/reply_faults.hpp"
@@ -41,15 +42,15 @@ class Server {
       sim_options.hold_pelvis = options_.hold_pelvis;
       sim_ = CassieSim::create(cassie_simulation_mjcf(), sim_options, &error);
     } else {
-      Scenario scenario;
-      if (!options_.scenario_path.empty() && !load_scenario_file(options_.scenario_path, &scenario, &error)) {
+      if (!options_.scenario_path.empty() && !load_scenario_file(options_.scenario_path, &scenario_, &error)) {
         return false;
       }
       for (const std::string& line : options_.scenario_lines) {
-        if (!parse_scenario(line, "--set", &scenario, &error)) return false;
+        if (!parse_scenario(line, "--set", &scenario_, &error)) return false;
       }
-      if (options_.hold_pelvis) scenario.hold_pelvis = true;
-      sim_ = create_scenario_sim(scenario, &error);
+      if (options_.hold_pelvis) scenario_.hold_pelvis = true;
+      sim_ = create_scenario_sim(scenario_, &error);
+      player_.reset(new ScenarioPlayer(scenario_));
     }
     if (!sim_) return false;
     if (!options_.log_path.empty() && !log_.open(options_.log_path, error)) return false;
@@ -158,8 +159,14 @@ class Server {
     if (truth_log_ != nullptr) write_truth(stats_.steps + 1);
     sim_->step(input_, out_);
     ++stats_.steps;
+    // The scenario's events and sensor faults, on the frame as in-process (scenario_player.hpp).
+    const bool fault_drop = player_ && player_->on_step(*sim_, out_).drop_frame;
     if (log_.is_open()) log_.write(out_, input_);
 
+    if (fault_drop) {
+      ++stats_.dropped_fault;
+      return;
+    }
     switch (faults_.decide(sim_->time_s())) {
       case ReplyFate::kDropLoss: ++stats_.dropped_loss; return;
       case ReplyFate::kDropBlackout: ++stats_.dropped_blackout; return;
@@ -230,6 +237,8 @@ class Server {
   const ServerOptions& options_;
   ServerStats& stats_;
   ReplyFaults faults_;
+  Scenario scenario_;                      // --scenario / --set (else unused)
+  std::unique_ptr<ScenarioPlayer> player_;  // its events and faults, if given
   std::unique_ptr<CassieSim> sim_;
   AgilityLog log_;
   std::FILE* truth_log_ = nullptr;
@@ -264,7 +273,7 @@ std::string format_server_summary(const ServerStats& s) {
   std::snprintf(line, sizeof line,
                 "cassie-sim: steps=%llu received=%llu accepted=%u wrong_size=%u superseded=%llu in_order=%u "
                 "repeated=%u lost=%u loss_events=%u max_delay=%u replies=%llu dropped_loss=%llu "
-                "dropped_blackout=%llu send_errors=%llu input_timeouts=%llu late_steps=%llu sim_time=%.4f "
+                "dropped_blackout=%llu dropped_fault=%llu send_errors=%llu input_timeouts=%llu late_steps=%llu sim_time=%.4f "
                 "pelvis_z=%.4f max_torque=%.6g max_torque_after_blackout=%.6g wall_s=%.3f steps_per_s=%.0f\n",
                 static_cast<unsigned long long>(s.steps), static_cast<unsigned long long>(s.received),
                 static_cast<unsigned>(s.codec.accepted), static_cast<unsigned>(s.codec.wrong_size),
@@ -272,7 +281,8 @@ std::string format_server_summary(const ServerStats& s) {
                 static_cast<unsigned>(q.repeated), static_cast<unsigned>(q.lost_packets),
                 static_cast<unsigned>(q.loss_events), static_cast<unsigned>(q.max_delay),
                 static_cast<unsigned long long>(s.replies_sent), static_cast<unsigned long long>(s.dropped_loss),
-                static_cast<unsigned long long>(s.dropped_blackout), static_cast<unsigned long long>(s.send_errors),
+                static_cast<unsigned long long>(s.dropped_blackout), static_cast<unsigned long long>(s.dropped_fault),
+                static_cast<unsigned long long>(s.send_errors),
                 static_cast<unsigned long long>(s.input_timeouts), static_cast<unsigned long long>(s.late_steps),
                 s.sim_time_s, s.pelvis_height_m, s.max_abs_torque_Nm, s.max_abs_torque_after_blackout_Nm,
                 s.wall_time_s, rate);

@@ -9,7 +9,9 @@
 //   - real time: a step every 500 µs (absolute CLOCK_MONOTONIC deadlines) with the newest command,
 //     zeroed once no valid packet came for 10 ms; the reply goes to the source of the most recent
 //     valid packet; the header only advances when a packet arrives (as in cassiesim -r);
-//   - optional per-step binary log (agility_log.hpp) and reply fault injection (reply_faults.hpp).
+//   - optional per-step binary log (agility_log.hpp) and reply fault injection (reply_faults.hpp);
+//   - optional scenario (--scenario/--set): the simulator it describes, and its events and sensor
+//     faults played on every reply as in-process (scenario_player.hpp; `fault lost` withholds it).
 #include <csignal>
 #include <cstdint>
 #include <string>
@@ -26,6 +28,7 @@ struct ServerStats {
   uint64_t replies_sent = 0;
   uint64_t dropped_loss = 0;      // replies withheld by --loss
   uint64_t dropped_blackout = 0;  // replies withheld by --blackout
+  uint64_t dropped_fault = 0;     // replies withheld by a scenario `fault lost`
   uint64_t send_errors = 0;
   uint64_t receive_errors = 0;
   uint64_t input_timeouts = 0;    // real time: inputs zeroed after 10 ms without a valid packet
@@ -45,7 +48,7 @@ int run_sim_server(const ServerOptions& options, const volatile std::sig_atomic_
 
 // One parseable line ending in '\n':
 //   cassie-sim: steps=N received=N accepted=N wrong_size=N superseded=N in_order=N repeated=N
-//     lost=N loss_events=N max_delay=N replies=N dropped_loss=N dropped_blackout=N send_errors=N
+//     lost=N loss_events=N max_delay=N replies=N dropped_loss=N dropped_blackout=N dropped_fault=N send_errors=N
 //     input_timeouts=N late_steps=N sim_time=S pelvis_z=M max_torque=T
 //     max_torque_after_blackout=T wall_s=S steps_per_s=R
 std::string format_server_summary(const ServerStats& stats);

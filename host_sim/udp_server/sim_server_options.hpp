@@ -15,9 +15,9 @@ struct ServerOptions {
   std::string log_path;       // -l FILE: per cycle packed cassie_out (697 B) + packed user_in (58 B)
   bool quiet = false;
   std::string truth_log_path;
-  // --scenario FILE / --set 'KEY VALUE...': the simulator side of a scenario (terrain, floor
-  // friction, seed, hold, IMU noise, model and simulator mismatch; docs/simulation.md). Events,
-  // faults and the duration are the in-process runner's and are ignored here.
+  // --scenario FILE / --set 'KEY VALUE...': a scenario's simulator (terrain, floor friction, seed,
+  // hold, IMU noise, model and simulator mismatch; docs/simulation.md), its events (push, radio,
+  // estop) and sensor faults on the replies; its duration is ignored (--seconds).
   std::string scenario_path;
   std::vector<std::string> scenario_lines;  // --truth-log FILE: the pelvis truth per step (sim_server.hpp)
   // Run limits (0 = none): steps, simulated seconds, wall seconds without a valid packet.

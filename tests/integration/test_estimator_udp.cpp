@@ -5,8 +5,9 @@
 // anywhere from a tenth to twice real time), so an estimator timed by the wall clock integrates the
 // IMU with the wrong Δt; timed by the frame count it does not.
 //
-// Motion: the robot released from the initial pose with zero torque (the firmware's output until a
-// controller lands): the legs fold and the pelvis falls almost freely, 3 m/s after 0.35 s, the
+// Motion: the robot released from the initial pose with its drives torque-off (the server plays
+// `estop 0` from the scenario keys: SA engaged, the simulated drives' safe torque off, whatever the
+// firmware commands): the legs fold and the pelvis falls almost freely, 3 m/s after 0.35 s, the
 // IMU alone carrying the estimate — exactly where a Δt error shows (at 4.9 × real time a wall-clock
 // Δt integrates a fifth of gravity). Compared over those first 0.35 s, before the body hits the
 // floor (then the legs' contacts are no longer at the feet and the kinematic update is wrong for
@@ -150,7 +151,8 @@ Comparison run_and_compare(const std::vector<std::string>& sim_extra, double sec
   const std::string truth = temp_path("truth.txt"), estimate = temp_path("estimate.txt");
   const std::string sim_out = temp_path("sim.txt"), fw_out = temp_path("fw.txt");
   g_files.insert(g_files.end(), {truth, estimate, sim_out, fw_out});
-  std::vector<std::string> s = {"-p", std::to_string(sim_port), "--idle-exit", "10", "--truth-log", truth};
+  std::vector<std::string> s = {"-p", std::to_string(sim_port), "--idle-exit", "10", "--truth-log", truth,
+                                "--set", "estop 0"};
   s.insert(s.end(), sim_extra.begin(), sim_extra.end());
   const pid_t sim = spawn(program("CASSIE_SIM_BIN", "build/host/cassie-sim"), s, sim_out);
   CHECK(sim > 0);

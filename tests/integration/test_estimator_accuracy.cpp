@@ -5,8 +5,9 @@
 // the step before, log decimation 1).
 //
 // Also the measurement tool of the drift-bound comparison:
-//   EST_SCENARIO=host_sim/scenarios/NAME.scn EST_SECONDS=60 build/host/tests/sim_tests -g EstimatorAccuracy -v
-// prints height drift and velocity RMS error of every form over that run.
+//   EST_SCENARIO=host_sim/scenarios/NAME.scn EST_SECONDS=60 [EST_FROM=1] build/host/tests/sim_tests -g EstimatorAccuracy -v
+// prints height drift, velocity RMS error and the largest tilt error of every form over that run
+// (compared from EST_FROM seconds, default 1).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@ struct Accuracy {
   double velocity_rms_m_s = 0.0;
   double velocity_max_m_s = 0.0;
   double height_drift_m = 0.0;  // (estimate − truth) height at the end minus at the start of the window
+  double tilt_max_deg = 0.0;    // angle between the estimated and the true pelvis z axis
   double seconds = 0.0;
   int estimates = 0;
   uint32_t constrained = 0;
@@ -76,6 +78,15 @@ Accuracy measure(const std::string& path, double seconds, const estimation::EkfC
                           "fw_mode"};
   for (const char* n : needed) CHECK_TEXT(column.count(n) == 1, n);
   const size_t tv = column["pelvis_v_WB_W_x_m_s"], ev = column["fw_v_WB_W_x_m_s"];
+  const size_t tq = column["pelvis_q_WB_w"], eq = column["fw_q_WB_w"];
+  CHECK(column.count("pelvis_q_WB_w") == 1 && column.count("fw_q_WB_w") == 1);
+  // Third column of R(q): the body z axis in the world.
+  const auto z_axis = [](const std::vector<double>& r, size_t q, double z[3]) {
+    const double w = r[q], x = r[q + 1], y = r[q + 2], k = r[q + 3];
+    z[0] = 2 * (x * k + w * y);
+    z[1] = 2 * (y * k - w * x);
+    z[2] = 1 - 2 * (x * x + y * y);
+  };
   std::vector<double> previous, row;
   double e2 = 0.0, offset_start = NAN, offset = 0.0, t0 = NAN, t1 = 0.0;
   while (std::getline(lines, line)) {
@@ -90,6 +101,11 @@ Accuracy measure(const std::string& path, double seconds, const estimation::EkfC
       if (std::isfinite(d2)) {
         e2 += d2;
         a.velocity_max_m_s = std::fmax(a.velocity_max_m_s, std::sqrt(d2));
+        double ze[3], zt[3];
+        z_axis(row, eq, ze);
+        z_axis(previous, tq, zt);
+        const double dot = std::fmin(1.0, ze[0] * zt[0] + ze[1] * zt[1] + ze[2] * zt[2]);
+        a.tilt_max_deg = std::fmax(a.tilt_max_deg, std::acos(dot) * 180.0 / M_PI);
         ++a.estimates;
         offset = row[column["fw_p_WB_z_m"]] - previous[column["pelvis_p_WB_z_m"]];
         if (std::isnan(offset_start)) {
@@ -126,13 +142,15 @@ TEST(EstimatorAccuracy, VelocityAndHeightAgainstTheSimulatorTruthForEachDriftBou
   const double seconds = std::getenv("EST_SECONDS") != nullptr ? std::atof(std::getenv("EST_SECONDS")) : 0.0;
   const char* names[3] = {"no bound", "per update (paper)", "from touchdown"};
   Accuracy a[3];
-  for (int k = 0; k < 3; ++k) a[k] = measure(path, seconds, variant(k), 1.0);
-  std::printf("\n  %s, %.1f s compared from t = 1 s (%d estimates), default: %s\n", path.c_str(), a[0].seconds,
-              a[0].estimates, estimation::EkfConfig{}.drift_constraint ? "bound on" : "bound off");
+  const double from_s = std::getenv("EST_FROM") != nullptr ? std::atof(std::getenv("EST_FROM")) : 1.0;
+  for (int k = 0; k < 3; ++k) a[k] = measure(path, seconds, variant(k), from_s);
+  std::printf("\n  %s, %.1f s compared from t = %.1f s (%d estimates), default: %s\n", path.c_str(), a[0].seconds,
+              from_s, a[0].estimates, estimation::EkfConfig{}.drift_constraint ? "bound on" : "bound off");
   for (int k = 0; k < 3; ++k) {
-    std::printf("    %-20s height drift %+.4f m  velocity RMS %.4f m/s (max %.3f)  constrained updates %u%s\n",
-                names[k], a[k].height_drift_m, a[k].velocity_rms_m_s, a[k].velocity_max_m_s, a[k].constrained,
-                a[k].fell ? "  FELL" : "");
+    std::printf("    %-20s height drift %+.4f m  velocity RMS %.4f m/s (max %.3f)  tilt max %.2f deg  "
+                "constrained updates %u%s\n",
+                names[k], a[k].height_drift_m, a[k].velocity_rms_m_s, a[k].velocity_max_m_s, a[k].tilt_max_deg,
+                a[k].constrained, a[k].fell ? "  FELL" : "");
   }
   const estimation::EkfConfig defaults;
   const int chosen = !defaults.drift_constraint ? 0

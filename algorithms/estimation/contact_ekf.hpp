@@ -75,6 +75,17 @@ struct EkfConfig {
   // < 1 mm without it. Bounding the displacement from the touchdown point instead caps what the
   // contact may drift over the whole stance, and the clipped upward corrections are no longer
   // lost: the contact may come back up to its touchdown height.
+  // Off by default, measured (height drift / velocity RMS error; tests EstimatorAccuracy, ContactEkf):
+  //   standing 60 s, walking controller in the loop:   off +0.1 mm / 0.0008 m/s (max 0.003),
+  //                                                     from touchdown +0.1 mm / 0.0018 m/s (max 0.026),
+  //                                                     per update −4.3 mm / 0.0008 m/s;
+  //   synthetic stepping 60 s:                          off 0.0 mm / 0.0190, from touchdown +0.4 mm / 0.0213,
+  //                                                     per update −281 mm / 0.0220;
+  //   stepping in place 1–4 s (the controller falls after 3–4 steps): off −19 mm / 0.040,
+  //                                                     from touchdown −5 mm / 0.020 — the one case for it.
+  // A long stance lets the contact wander past the touchdown box, whose clips then jolt the
+  // velocity; the bound only pays where the kinematics drift (unmodelled compliance, the drift
+  // test). Re-measure over 60 s of walking (EstimatorAccuracy, EST_SECONDS=60) once it walks.
   bool drift_constraint = false;
   enum class DriftReference : uint8_t {
     kPreviousUpdate,  // Δc = c⁺ − c⁻, the paper's literal form

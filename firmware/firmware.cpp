@@ -7,6 +7,7 @@
 #include "firmware/firmware_config.hpp"
 #include "firmware/sensor_validation.hpp"
 #include "firmware/text_format.hpp"
+#include "firmware/walking_stage.hpp"
 #include "gaits/gait_library.hpp"
 #include "gaits/gait_tables.hpp"
 #include "hal/hal.hpp"
@@ -83,11 +84,12 @@ void estimator_task() {
   }
 }
 
-// Control (2 kHz): the walking controller (roadmap) fills `request`; until then it asks for zero
-// torque. The gate turns the supervisor mode and the request into what is sent.
+// Control (2 kHz): the walking controller (firmware/walking_stage.hpp) fills `request` in RUN;
+// the gate turns the supervisor mode and the request into what is sent.
 void control_task() {
   const FirmwareConfig& config = firmware_config();
   double request_Nm[hal::kNumDrives] = {};
+  walking_stage_run(g_supervisor.mode == Mode::kRun && g_have_valid_frame, g_latest_valid, g_estimate, request_Nm);
   double velocity_rad_s[hal::kNumDrives];
   for (int i = 0; i < hal::kNumDrives; ++i) velocity_rad_s[i] = g_latest_valid.drive[i].velocity_rad_s;
 
@@ -132,6 +134,7 @@ void firmware_init() {
   g_estimate = Estimate{};
   g_imu_since_estimate = ImuAccumulator{};
   estimator_reset();
+  walking_stage_init();
   g_have_valid_frame = false;
   g_estop_engaged = false;
   g_latest_valid = hal::SensorFrame{};

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "algorithms/cassie/cassie_parameters.hpp"
+#include "algorithms/control/gait_outputs.hpp"
 #include "algorithms/dynamics/cassie_constraints.hpp"
 #include "algorithms/dynamics/cassie_dynamics.hpp"
 #include "algorithms/dynamics/cassie_models.hpp"
@@ -147,93 +148,14 @@ struct Relabel {
 // is the sine of the sole line's inclination d_z, the quantity held at zero by the contact rows.
 template <typename S, CassieModelKind kKind, bool kSingleSupport>
 void gait_outputs(const GaitModel<kKind>& gm, const S* x, const S* xd, const S* xdd, S* y, S* yd, S* ydd) {
+  // One definition of the outputs for the plan and the controller: algorithms/control/gait_outputs.hpp.
   using GM = GaitModel<kKind>;
-  constexpr int nq = GM::kNq, nv = GM::kNv, B = GM::kBodies;
+  constexpr int nq = GM::kNq, nv = GM::kNv;
   Eigen::Matrix<S, nq, 1> q;
   Eigen::Matrix<S, nv, 1> v, a;
   nlp_to_model<S, nq, nv>(x, xd, xdd, q, &v, &a);
-  if constexpr (kKind == CassieModelKind::kFull) {
-    constexpr int kS0 = GM::leg_index(0, cassie::kShin), kH0 = GM::leg_index(0, cassie::kHeelSpring);
-    constexpr int kS1 = GM::leg_index(1, cassie::kShin), kH1 = GM::leg_index(1, cassie::kHeelSpring);
-    static_assert(kH1 + 1 < nq, "spring index");
-    q.template segment<1>(kS0 + 1).setZero();
-    q.template segment<1>(kH0 + 1).setZero();
-    q.template segment<1>(kS1 + 1).setZero();
-    q.template segment<1>(kH1 + 1).setZero();
-    v.template segment<1>(kS0).setZero();
-    v.template segment<1>(kH0).setZero();
-    v.template segment<1>(kS1).setZero();
-    v.template segment<1>(kH1).setZero();
-    a.template segment<1>(kS0).setZero();
-    a.template segment<1>(kH0).setZero();
-    a.template segment<1>(kS1).setZero();
-    a.template segment<1>(kH1).setZero();
-    // The undeflected leg also has the rigid tarsus θ_t = c − θ_k (the simple model's Γ_s): the
-    // measured tarsus carries the heel spring's deflection through the achilles loop, and with it
-    // in the outputs the zero dynamics of the full model are unstable (the heel spring diverges with
-    // a ~3 ms time constant in single support: measured with build/host/gait-check, docs/gaits.md).
-    for (int side = 0; side < 2; ++side) {
-      const int ik = GM::leg_index(side, cassie::kKnee), it = GM::leg_index(side, cassie::kTarsus);
-      q(it + 1) = S(gm.geometry.knee_plus_tarsus_rad[side]) - q(ik + 1);
-      v(it) = -v(ik);
-      a(it) = -a(ik);
-    }
-  }
-  dynamics::TreeKinematics<S, B> kin;
-  dynamics::compute_kinematics(gm.model, q, v, kin);
-  Eigen::Matrix<S, 3, nv> Jl, Ja;
-  auto point = [&](int body, const dynamics::Vector3<S>& r, S* p, S* pd, S* pdd) {
-    const dynamics::Vector3<S> pos = dynamics::point_position_W(kin, body, r);
-    const dynamics::Vector3<S> vel = dynamics::point_velocity_W(kin, body, r);
-    dynamics::point_jacobian(gm.model, kin, body, r, Jl, Ja);
-    const dynamics::Vector3<S> acc = Jl.lazyProduct(a) + dynamics::point_bias_acceleration_W(kin, body, r);
-    for (int i = 0; i < 3; ++i) {
-      p[i] = pos(i);
-      pd[i] = vel(i);
-      pdd[i] = acc(i);
-    }
-  };
-  S c[3], cd[3], cdd[3], f[3], fd[3], fdd[3];
-  const dynamics::Vector3<S> zero = dynamics::Vector3<S>::Zero();
-  point(0, dynamics::Vector3<S>(S(0.0), S(0.0), S(kAverageComOffsetZ_m)), c, cd, cdd);
-  point(GM::foot_body(0), zero, f, fd, fdd);
-  for (int i = 0; i < 3; ++i) {
-    y[i] = c[i] - f[i];
-    yd[i] = cd[i] - fd[i];
-    ydd[i] = cdd[i] - fdd[i];
-  }
-  const int hy_st = GM::leg_index(0, cassie::kHipYaw);
-  y[3] = x[hy_st];
-  yd[3] = xd[hy_st];
-  ydd[3] = xdd[hy_st];
-  if constexpr (!kSingleSupport) {
-    for (int k = 0; k < 2; ++k) {
-      y[4 + k] = x[3 + k];
-      yd[4 + k] = xd[3 + k];
-      ydd[4 + k] = xdd[3 + k];
-    }
-  } else {
-    point(GM::foot_body(1), zero, f, fd, fdd);
-    for (int i = 0; i < 3; ++i) {
-      y[4 + i] = c[i] - f[i];
-      yd[4 + i] = cd[i] - fd[i];
-      ydd[4 + i] = cdd[i] - fdd[i];
-    }
-    const int hy_sw = GM::leg_index(1, cassie::kHipYaw);
-    y[7] = x[hy_sw];
-    yd[7] = xd[hy_sw];
-    ydd[7] = xdd[hy_sw];
-    const int fb = GM::foot_body(1);
-    const dynamics::Vector3<S> d = kin.R_WB[fb] * gm.geometry.sole_axis_foot[1].template cast<S>();
-    const dynamics::Vector3<S> w = dynamics::angular_velocity_W(kin, fb);
-    dynamics::point_jacobian(gm.model, kin, fb, zero, Jl, Ja);
-    const dynamics::Vector3<S> wd = Ja.lazyProduct(a) + dynamics::angular_bias_acceleration_W(kin, fb);
-    const dynamics::Vector3<S> dd = w.cross(d);
-    const dynamics::Vector3<S> ddd = wd.cross(d) + w.cross(dd);
-    y[8] = d(2);
-    yd[8] = dd(2);
-    ydd[8] = ddd(2);
-  }
+  control::gait_outputs<S, kKind, kSingleSupport>(gm.model, gm.geometry, q, v, &a, x + 3, xd + 3, xdd + 3, y, yd,
+                                                  ydd);
 }
 
 }  // namespace gaits::opt

@@ -121,6 +121,18 @@ void visit_columns(const LogSample& s, Emit&& emit) {
   for (int f = 0; f < 2; ++f) {
     emit(std::string("contact_") + kSide[f], "0/1", "true contact: |GRF| > 1 N", s.contact[f] ? 1.0 : 0.0);
   }
+  emit("walk_mode", "-", "walking sub-mode: 0 inactive 1 stand 2 step 3 damp", s.walk_mode);
+  emit("walk_domain", "-", "0 double support, 1 single support", s.walk_domain);
+  emit("walk_stance", "-", "stance leg: 0 left, 1 right", s.walk_stance);
+  emit("walk_phase", "-", "phase s of the domain (stand: settle fraction)", s.walk_phase);
+  for (int i = 0; i < 9; ++i) {
+    const bool used = i < s.walk_outputs;
+    const std::string k = std::to_string(i);
+    emit("walk_y" + k, "m|rad", "actual output i (gaits/gait_table.hpp order, stance frame)", used ? s.walk_y[i] : nan);
+    emit("walk_yd" + k, "m|rad", "desired output i (plan + transition + regulator)", used ? s.walk_y_desired[i] : nan);
+    emit("walk_dy" + k, "m/s|rad/s", "actual output rate i", used ? s.walk_dy[i] : nan);
+    emit("walk_dyd" + k, "m/s|rad/s", "desired output rate i", used ? s.walk_dy_desired[i] : nan);
+  }
 }
 
 void append_value(std::string& row, double v) {

@@ -47,6 +47,12 @@ struct LogSample {
   double command_Nm[10] = {};
   double grf_W_N[2][3] = {};
   bool contact[2] = {false, false};
+  // Walking controller (fw::walking_output()): sub-mode (0 inactive 1 stand 2 step 3 damp), domain
+  // (0 DS, 1 SS), stance leg (0 left, 1 right), phase, and actual/desired outputs in the stance frame
+  // (right stance mirrored; unused outputs NaN).
+  int walk_mode = 0, walk_domain = 0, walk_stance = 0, walk_outputs = 0;
+  double walk_phase = 0.0;
+  double walk_y[9] = {}, walk_y_desired[9] = {}, walk_dy[9] = {}, walk_dy_desired[9] = {};
 };
 
 // Truth, GRF and contact flags from the simulator's current state.

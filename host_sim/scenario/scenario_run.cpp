@@ -9,6 +9,7 @@
 #include "hal/hal.hpp"
 #include "hal/host/host_backend.hpp"
 #include "host_sim/log/sim_log.hpp"
+#include "host_sim/scenario/walking_metrics.hpp"
 #include "host_sim/render/offscreen_renderer.hpp"
 #include "host_sim/render/png_writer.hpp"
 #include "host_sim/scenario/scenario_player.hpp"
@@ -169,6 +170,7 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
         sample.fw_w_WB_B_rad_s[i] = estimate.w_WB_B_rad_s[i];
       }
       for (int leg = 0; leg < 2; ++leg) sample.fw_contact[leg] = estimate.contact[leg];
+      fill_walking_sample(&sample);
       const cassie_udp::CassieUserIn& command = hal::host::last_applied_command();
       for (int i = 0; i < 10; ++i) sample.command_Nm[i] = command.torque[i];
       log.write(sample);

@@ -1,0 +1,539 @@
+#include "algorithms/control/walking_controller.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace control {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Vec5 = Eigen::Matrix<double, kMotorsPerLeg, 1>;
+using FullQ = Eigen::Matrix<double, cassie::kFullNq, 1>;
+using FullV = Eigen::Matrix<double, cassie::kFullNv, 1>;
+constexpr CassieModelKind kFull = CassieModelKind::kFull;
+constexpr int kBodies = CassieModelTraits<kFull>::kBodies;
+
+double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+bool finite(double x) { return std::isfinite(x); }
+
+// Cubic Hermite weights of the motion transition (paper III-B, after Powell & Ames): an offset δ0
+// with rate δ̇0 at τ = 0 fades to zero value and rate at τ = 1 (τ = t / T_tr), so desired outputs
+// and their rates are continuous at every switch and the plan is reached exactly after T_tr.
+void hermite_fade(double t, double T, double* h0, double* h1, double* dh0, double* dh1) {
+  if (t >= T || T <= 0.0) {
+    *h0 = *h1 = *dh0 = *dh1 = 0.0;
+    return;
+  }
+  const double tau = t < 0.0 ? 0.0 : t / T;
+  const double tau2 = tau * tau, tau3 = tau2 * tau;
+  *h0 = 1.0 - 3.0 * tau2 + 2.0 * tau3;
+  *h1 = T * (tau - 2.0 * tau2 + tau3);
+  *dh0 = (-6.0 * tau + 6.0 * tau2) / T;
+  *dh1 = 1.0 - 4.0 * tau + 3.0 * tau2;
+}
+
+// Smooth step 0 → 1 over [0, 1] (3τ² − 2τ³) and its derivative in τ.
+void smoothstep(double tau, double* s, double* ds) {
+  if (tau >= 1.0) {
+    *s = 1.0;
+    *ds = 0.0;
+    return;
+  }
+  if (tau <= 0.0) tau = 0.0;
+  *s = tau * tau * (3.0 - 2.0 * tau);
+  *ds = 6.0 * tau * (1.0 - tau);
+}
+
+// Quaternion (w x y z) of R = Ry(pitch) Rx(roll): the heading frame's view of the pelvis.
+void quaternion_roll_pitch(double roll, double pitch, double* quat) {
+  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  quat[0] = cr * cp;
+  quat[1] = sr * cp;
+  quat[2] = cr * sp;
+  quat[3] = -sr * sp;
+}
+
+// The robot as the stance-frame controller sees it: heading frame (yaw removed), and for a right
+// stance the left/right mirror image (legs swapped; roll, ω_x, ω_z, hip roll and hip yaw negated:
+// gait_model.hpp's relabelling), so every step is a left-stance step of the table.
+struct StanceView {
+  double roll, pitch;
+  double w_B[3];
+  double q_m[kNumMotors], qd_m[kNumMotors];  // drive order, after mirroring
+};
+
+constexpr bool mirror_negates(int motor_in_leg) { return motor_in_leg == 0 || motor_in_leg == 1; }
+
+void make_view(const WalkingInput& in, int stance, StanceView& view) {
+  const double w = in.q_WB_wxyz[0], x = in.q_WB_wxyz[1], y = in.q_WB_wxyz[2], z = in.q_WB_wxyz[3];
+  Eigen::Quaterniond qn(w, x, y, z);
+  const double n = qn.norm();
+  if (!(n > 1e-6) || !finite(n)) qn = Eigen::Quaterniond::Identity();
+  else qn.coeffs() /= n;
+  double yaw = 0.0;
+  euler_zyx(qn.toRotationMatrix(), &view.roll, &view.pitch, &yaw);
+  for (int i = 0; i < 3; ++i) view.w_B[i] = in.w_WB_B_rad_s[i];
+  for (int i = 0; i < kNumMotors; ++i) {
+    view.q_m[i] = in.motor_q_rad[i];
+    view.qd_m[i] = in.motor_qd_rad_s[i];
+  }
+  if (stance == 1) {
+    view.roll = -view.roll;
+    view.w_B[0] = -view.w_B[0];
+    view.w_B[2] = -view.w_B[2];
+    for (int m = 0; m < kMotorsPerLeg; ++m) {
+      const double s = mirror_negates(m) ? -1.0 : 1.0;
+      const double ql = in.motor_q_rad[m], qr = in.motor_q_rad[kMotorsPerLeg + m];
+      const double dl = in.motor_qd_rad_s[m], dr = in.motor_qd_rad_s[kMotorsPerLeg + m];
+      view.q_m[m] = s * qr;
+      view.q_m[kMotorsPerLeg + m] = s * ql;
+      view.qd_m[m] = s * dr;
+      view.qd_m[kMotorsPerLeg + m] = s * dl;
+    }
+  }
+}
+
+// Torques from the stance frame back to the drives (the mirror is an involution).
+void unmirror_torques(const double* u_view, int stance, double* u) {
+  for (int i = 0; i < kNumMotors; ++i) u[i] = u_view[i];
+  if (stance != 1) return;
+  for (int m = 0; m < kMotorsPerLeg; ++m) {
+    const double s = mirror_negates(m) ? -1.0 : 1.0;
+    u[m] = s * u_view[kMotorsPerLeg + m];
+    u[kMotorsPerLeg + m] = s * u_view[m];
+  }
+}
+
+// Kinematic quantities of one tick in the stance frame.
+struct Measured {
+  double y_ds[gaits::kDsOutputs], yd_ds[gaits::kDsOutputs];
+  double y_ss[gaits::kSsOutputs], yd_ss[gaits::kSsOutputs];
+  LegMotorJacobians J;
+  Vec3 r_foot[2];     // foot origin − p̄_com, heading axes
+  Vec3 sole_axis[2];  // unit sole axis, heading axes
+  double sole_pitch[2], sole_pitch_rate[2];
+  double toe_axis_y[2];  // y component (heading axes) of the foot joint's axis
+  bool ok;
+};
+
+void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
+  const dynamics::CassieFullModel& model = *config.model;
+  const dynamics::CassieConstraintGeometry& geometry = *config.geometry;
+  FullQ q = FullQ::Zero();
+  FullV v = FullV::Zero();
+  double quat[4];
+  quaternion_roll_pitch(view.roll, view.pitch, quat);
+  for (int i = 0; i < 4; ++i) q(3 + i) = quat[i];
+  for (int i = 0; i < 3; ++i) v(3 + i) = view.w_B[i];
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < kMotorsPerLeg; ++k) {
+      const int iv = leg_v_index<kFull>(side, kMotorJoint[k]);
+      q(iv + 1) = view.q_m[side * kMotorsPerLeg + k];
+      v(iv) = view.qd_m[side * kMotorsPerLeg + k];
+    }
+  }
+  undeflect_legs<double, kFull>(geometry, q, v, static_cast<FullV*>(nullptr));
+  dynamics::TreeKinematics<double, kBodies> kin;
+  m.ok = dynamics::compute_kinematics(model, q, v, kin) == dynamics::KinematicsStatus::kOk;
+  if (!m.ok) return;
+  double rates[3];
+  euler_zyx_rates(view.roll, view.pitch, view.w_B, rates);
+  const double rp[2] = {view.roll, view.pitch};
+  const double rp_d[2] = {rates[0], rates[1]};
+  // No accelerations (a = null): rp_dd and ydd are not read or written.
+  const double rp_dd[2] = {0.0, 0.0};
+  double unused[kMaxOutputs];
+  gait_outputs_from_kinematics<double, kFull, false>(model, geometry, kin, q, v, nullptr, rp, rp_d, rp_dd, m.y_ds,
+                                                     m.yd_ds, unused);
+  gait_outputs_from_kinematics<double, kFull, true>(model, geometry, kin, q, v, nullptr, rp, rp_d, rp_dd, m.y_ss,
+                                                    m.yd_ss, unused);
+  leg_motor_jacobians<kFull>(model, geometry, kin, m.J);
+  const Vec3 com = kin.p_WB[0] + kin.R_WB[0] * Vec3(0.0, 0.0, kAverageComOffsetZ_m);
+  for (int side = 0; side < 2; ++side) {
+    const int fb = foot_body<kFull>(side);
+    m.r_foot[side] = kin.p_WB[fb] - com;
+    m.sole_axis[side] = kin.R_WB[fb] * geometry.sole_axis_foot[side];
+    m.sole_pitch[side] = m.sole_axis[side](2);
+    m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2);
+    m.toe_axis_y[side] = (kin.R_WB[fb] * model.bodies[fb].axis)(1);
+  }
+}
+
+// The four hip and knee torques of one leg: A u = t with A = [∂p_foot/∂θ (3 rows); ∂θ_hy/∂θ] over
+// hip roll, hip yaw, hip pitch, knee. False (u zero) if A is (near) singular (straight knee) or the
+// result is not finite.
+bool solve_leg(const LegMotorJacobians& J, int side, const Eigen::Vector4d& t, Eigen::Vector4d& u) {
+  Eigen::Matrix4d A;
+  A.topRows<3>() = J.J_foot[side].leftCols<4>();
+  A.row(3) << 0.0, 1.0, 0.0, 0.0;
+  const Eigen::PartialPivLU<Eigen::Matrix4d> lu(A);
+  const double det = lu.determinant();
+  if (!(std::fabs(det) > 1e-6)) {
+    u.setZero();
+    return false;
+  }
+  u = lu.solve(t);
+  for (int i = 0; i < 4; ++i) {
+    if (!finite(u(i))) {
+      u.setZero();
+      return false;
+    }
+  }
+  return true;
+}
+
+// Divides by the foot motor's own sole-pitch gain ∂d_z/∂θ_foot, floored away from zero.
+double per_toe_gain(double v, double J_toe) {
+  const double floor = 0.2;
+  if (std::fabs(J_toe) < floor) J_toe = J_toe < 0.0 ? -floor : floor;
+  return v / J_toe;
+}
+
+// The Bézier desired outputs of the current domain and their time derivatives.
+void plan_outputs(const gaits::GaitLibraryEntry& g, Domain domain, double t_in_domain, double* yd, double* dyd,
+                  double* phase) {
+  const bool ss = domain == Domain::kSingleSupport;
+  const double T = ss ? g.ss_duration_s : g.ds_duration_s;
+  const double s = T > 0.0 ? t_in_domain / T : 1.0;
+  *phase = s;
+  const int n = ss ? gaits::kSsOutputs : gaits::kDsOutputs;
+  for (int i = 0; i < n; ++i) {
+    const double* a = ss ? g.alpha_ss[i] : g.alpha_ds[i];
+    yd[i] = gaits::bezier_value(a, s);
+    dyd[i] = (s >= 0.0 && s <= 1.0 && T > 0.0) ? gaits::bezier_d1(a, s) / T : 0.0;
+  }
+}
+
+// Gait of the step that starts now on `stance` (stance frame: a right stance looks up −v_y).
+void select_gait(const WalkingConfig& config, WalkingState& state) {
+  const double vy = state.stance == 1 ? -state.vy_cmd : state.vy_cmd;
+  const gaits::GaitInterpolationStatus st = gaits::interpolate_gait(*config.library, state.vx_cmd, vy, state.gait);
+  if (st == gaits::GaitInterpolationStatus::kInvalidLibrary) {
+    // Keep the previous gait (a valid library is a build-time fact; this is the defined response).
+  }
+}
+
+// Starts a motion transition at time t: offsets so that B(s) + offset matches (y0, dy0) now.
+void start_transition(WalkingState& state, const WalkingConfig& config, int n, const double* y0, const double* dy0) {
+  double yd[kMaxOutputs], dyd[kMaxOutputs], phase;
+  plan_outputs(state.gait, state.domain, 0.0, yd, dyd, &phase);
+  for (int i = 0; i < n; ++i) {
+    state.offset[i] = y0[i] - yd[i];
+    state.offset_rate[i] = dy0[i] - dyd[i];
+  }
+  for (int i = n; i < kMaxOutputs; ++i) state.offset[i] = state.offset_rate[i] = 0.0;
+  state.t_transition_s = state.t_s;
+  (void)config;
+}
+
+void enter_stand(WalkingState& state, const Measured& m) {
+  state.mode = WalkMode::kStand;
+  state.domain = Domain::kDoubleSupport;
+  state.stance = 0;
+  state.t_mode_s = state.t_s;
+  for (int i = 0; i < gaits::kDsOutputs; ++i) state.stand_start[i] = m.y_ds[i];
+}
+
+double stand_height(const WalkingConfig& config) {
+  if (config.stand_com_height_m > 0.0) return config.stand_com_height_m;
+  gaits::GaitLibraryEntry g;
+  if (gaits::interpolate_gait(*config.library, 0.0, 0.0, g) == gaits::GaitInterpolationStatus::kInvalidLibrary) {
+    return 0.8;
+  }
+  return gaits::bezier_value(g.alpha_ds[2], 0.5);
+}
+
+}  // namespace
+
+WalkingConfig make_walking_config() {
+  WalkingConfig c;
+  for (int i = 0; i < kNumMotors; ++i) {
+    c.torque_limit_Nm[i] = cassie::joint_torque_limit_Nm(cassie::kLegActuators[i % kMotorsPerLeg]);
+  }
+  for (int k = 0; k < kMotorsPerLeg; ++k) {
+    c.damping_Nms_rad[k] = cassie::kLeftLeg[cassie::kJointBody[kMotorJoint[k]]].damping_Nms_per_rad;
+  }
+  return c;
+}
+
+void walking_reset(WalkingState& state) { state = WalkingState{}; }
+
+void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingState& state, WalkingOutput& out) {
+  out = WalkingOutput{};
+  state.t_s += config.tick_s;
+  // Command: clamped stick, rate limited (the joystick rate limit of the facts).
+  {
+    const double vx_target = finite(in.vx_command_mps) ? clamp(in.vx_command_mps, -config.vx_max_mps, config.vx_max_mps) : 0.0;
+    const double vy_target = finite(in.vy_command_mps) ? clamp(in.vy_command_mps, -config.vy_max_mps, config.vy_max_mps) : 0.0;
+    const double dv = config.command_rate_mps2 * config.tick_s;
+    state.vx_cmd += clamp(vx_target - state.vx_cmd, -dv, dv);
+    state.vy_cmd += clamp(vy_target - state.vy_cmd, -dv, dv);
+  }
+
+  // Damping on request: nothing else is computed.
+  if (in.request == WalkRequest::kDamp) {
+    state.mode = WalkMode::kDamp;
+    for (int i = 0; i < kNumMotors; ++i) {
+      const double qd = finite(in.motor_qd_rad_s[i]) ? in.motor_qd_rad_s[i] : 0.0;
+      const double lim = config.torque_limit_Nm[i];
+      out.torque_Nm[i] = clamp(-config.damp_mode_Nms_rad[i % kMotorsPerLeg] * qd, -lim, lim);
+    }
+    out.mode = state.mode;
+    return;
+  }
+
+  StanceView view;
+  make_view(in, state.stance, view);
+  Measured m;
+  measure(config, view, m);
+  if (!m.ok) {
+    ++state.nonfinite;
+    out.mode = state.mode;
+    out.nonfinite_replaced = true;
+    return;  // zero torque
+  }
+
+  // ---- mode and domain switching ----
+  if (state.mode == WalkMode::kInactive || state.mode == WalkMode::kDamp) {
+    const bool from_damp = state.mode == WalkMode::kDamp;
+    enter_stand(state, m);
+    if (!from_damp) state.t_mode_s = 0.0;  // the start-up torque ramp runs from reset
+  }
+  if (state.mode == WalkMode::kStand && in.request == WalkRequest::kStep &&
+      state.t_s - state.t_mode_s >= config.stand_settle_s) {
+    state.mode = WalkMode::kStep;
+    state.stance = 0;
+    state.domain = Domain::kDoubleSupport;
+    state.t_domain_s = state.t_s;
+    state.stop_requested = false;
+    state.v_sum[0] = state.v_sum[1] = 0.0;
+    state.v_count = 0;
+    state.have_prev = false;
+    select_gait(config, state);
+    start_transition(state, config, gaits::kDsOutputs, state.last_y_desired, state.last_dy_desired);
+  }
+  if (state.mode == WalkMode::kStep) {
+    if (in.request == WalkRequest::kStand) state.stop_requested = true;
+    const double t_dom = state.t_s - state.t_domain_s;
+    if (state.domain == Domain::kDoubleSupport && t_dom >= state.gait.ds_duration_s) {
+      // Lift-off is time based: the plan unloads the trailing foot by the end of DS.
+      state.domain = Domain::kSingleSupport;
+      state.t_domain_s = state.t_s;
+      double y0[kMaxOutputs], dy0[kMaxOutputs];
+      for (int i = 0; i < 4; ++i) {  // p̄_com − p_st and the stance hip yaw continue
+        y0[i] = state.last_y_desired[i];
+        dy0[i] = state.last_dy_desired[i];
+      }
+      for (int i = 4; i < gaits::kSsOutputs; ++i) {  // the swing outputs start where the leg is
+        y0[i] = m.y_ss[i];
+        dy0[i] = m.yd_ss[i];
+      }
+      start_transition(state, config, gaits::kSsOutputs, y0, dy0);
+    } else if (state.domain == Domain::kSingleSupport) {
+      const double T = state.gait.ss_duration_s;
+      const double s = T > 0.0 ? t_dom / T : 1.0;
+      const int swing_leg = 1 - state.stance;  // robot side of the swing leg
+      const bool touchdown = in.contact[swing_leg] && s >= config.contact_min_phase;
+      const bool timeout = s >= config.ss_timeout_phase;
+      if (touchdown || timeout) {
+        if (timeout && !touchdown) ++state.ss_timeouts;
+        ++state.steps;
+        // Regulator bookkeeping: this step's average velocity becomes v̄_{k−1}.
+        if (state.v_count > 0) {
+          state.v_prev[0] = state.v_sum[0] / state.v_count;
+          state.v_prev[1] = state.v_sum[1] / state.v_count;
+          state.have_prev = true;
+        }
+        state.v_sum[0] = state.v_sum[1] = 0.0;
+        state.v_count = 0;
+        // New stance = the leg that just landed.
+        state.stance = swing_leg;
+        make_view(in, state.stance, view);
+        measure(config, view, m);
+        if (!m.ok) {
+          ++state.nonfinite;
+          out.nonfinite_replaced = true;
+          return;
+        }
+        if (state.stop_requested) {
+          // Back to standing, in the robot's own (left) frame, from the pose at touchdown.
+          state.stance = 0;
+          make_view(in, 0, view);
+          measure(config, view, m);
+          if (!m.ok) return;
+          enter_stand(state, m);
+        } else {
+          state.domain = Domain::kDoubleSupport;
+          state.t_domain_s = state.t_s;
+          select_gait(config, state);
+          start_transition(state, config, gaits::kDsOutputs, m.y_ds, m.yd_ds);
+        }
+      }
+    }
+  }
+
+  // ---- desired outputs ----
+  const bool ss = state.mode == WalkMode::kStep && state.domain == Domain::kSingleSupport;
+  const int n = ss ? gaits::kSsOutputs : gaits::kDsOutputs;
+  const double* y = ss ? m.y_ss : m.y_ds;
+  const double* dy = ss ? m.yd_ss : m.yd_ds;
+  double y_des[kMaxOutputs] = {}, dy_des[kMaxOutputs] = {};
+  double phase = 0.0;
+  if (state.mode == WalkMode::kStand) {
+    // Standing: p̄_com over the midpoint of the feet (both feet's origins), the library's standing
+    // height, zero stance hip yaw, level roll, the gait's DS pitch; reached from the pose at entry.
+    gaits::GaitLibraryEntry g0;
+    double pitch = 0.0;
+    if (gaits::interpolate_gait(*config.library, 0.0, 0.0, g0) != gaits::GaitInterpolationStatus::kInvalidLibrary) {
+      pitch = gaits::bezier_value(g0.alpha_ds[5], 0.5);
+    }
+    const Vec3 mid = -0.5 * (m.r_foot[0] + m.r_foot[1]);  // p̄_com − midpoint
+    const Vec3 to_left = -m.r_foot[0];                    // p̄_com − p_L
+    const double target[gaits::kDsOutputs] = {to_left(0) - mid(0), to_left(1) - mid(1), stand_height(config),
+                                              0.0, 0.0, pitch};
+    double sigma, dsigma;
+    const double T = config.stand_settle_s > 0.0 ? config.stand_settle_s : 1.0;
+    smoothstep((state.t_s - state.t_mode_s) / T, &sigma, &dsigma);
+    for (int i = 0; i < gaits::kDsOutputs; ++i) {
+      y_des[i] = state.stand_start[i] + (target[i] - state.stand_start[i]) * sigma;
+      dy_des[i] = (target[i] - state.stand_start[i]) * dsigma / T;
+    }
+    phase = sigma;
+  } else {
+    // Regulator (paper III-B): the swing foot's final position moves by Δp_nsf, heading frame,
+    // on the last two Bézier coefficients of p̄_com − p_sw (x, y); mirrored in right stance.
+    gaits::GaitLibraryEntry& g = state.gait;
+    if (in.estimate_valid && finite(in.v_H_m_s[0]) && finite(in.v_H_m_s[1])) {
+      state.v_sum[0] += in.v_H_m_s[0];
+      state.v_sum[1] += in.v_H_m_s[1];
+      ++state.v_count;
+    }
+    double dp[2] = {0.0, 0.0};
+    if (ss && state.v_count > 0) {
+      const double vref[2] = {state.vx_cmd, state.vy_cmd};
+      for (int k = 0; k < 2; ++k) {
+        const double vk = state.v_sum[k] / state.v_count;
+        const double vprev = state.have_prev ? state.v_prev[k] : vk;
+        dp[k] = clamp(config.reg_kp[k] * (vk - vref[k]) + config.reg_kd[k] * (vk - vprev), -config.reg_clamp_m[k],
+                      config.reg_clamp_m[k]);
+      }
+    }
+    state.last_dp[0] = dp[0];
+    state.last_dp[1] = dp[1];
+    const double dp_view[2] = {dp[0], state.stance == 1 ? -dp[1] : dp[1]};
+    gaits::GaitLibraryEntry shifted = g;
+    if (ss) {
+      for (int k = 0; k < 2; ++k) {
+        shifted.alpha_ss[4 + k][gaits::kBezierCoefficients - 2] -= dp_view[k];
+        shifted.alpha_ss[4 + k][gaits::kBezierCoefficients - 1] -= dp_view[k];
+      }
+    }
+    plan_outputs(shifted, state.domain, state.t_s - state.t_domain_s, y_des, dy_des, &phase);
+    double h0, h1, dh0, dh1;
+    hermite_fade(state.t_s - state.t_transition_s, config.transition_s, &h0, &h1, &dh0, &dh1);
+    for (int i = 0; i < n; ++i) {
+      y_des[i] += h0 * state.offset[i] + h1 * state.offset_rate[i];
+      dy_des[i] += dh0 * state.offset[i] + dh1 * state.offset_rate[i];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    state.last_y_desired[i] = y_des[i];
+    state.last_dy_desired[i] = dy_des[i];
+  }
+  state.last_num_outputs = n;
+
+  // ---- task-space PD → torques (stance frame) ----
+  const double* kp = ss ? config.kp_ss : config.kp_ds;
+  const double* kd = ss ? config.kd_ss : config.kd_ds;
+  double v_task[kMaxOutputs];
+  for (int i = 0; i < n; ++i) v_task[i] = kp[i] * (y[i] - y_des[i]) + kd[i] * (dy[i] - dy_des[i]);
+
+  double u_view[kNumMotors] = {};
+  double weight[2] = {0.5, 0.5};  // stance frame: leg 0 = stance
+  Eigen::Vector4d t, u;
+  auto put = [&](int leg, const Eigen::Vector4d& u4, double u_toe) {
+    for (int k = 0; k < 4; ++k) u_view[leg * kMotorsPerLeg + k] = u4(k);
+    u_view[leg * kMotorsPerLeg + 4] = u_toe;
+  };
+  // A foot on the ground: its motor is the ankle. It holds the sole flat (weak PD on the sole's
+  // world pitch) and supplies the ankle moment that moves p̄_com fore and aft over the feet (with
+  // line feet side by side the sagittal plane is otherwise an inverted pendulum on the ankles),
+  // in proportion to the leg's share of the weight.
+  const double ex = y[0] - y_des[0], dex = dy[0] - dy_des[0];
+  auto ground_toe = [&](int leg, double share) {
+    const double ankle = m.toe_axis_y[leg] * share * (config.kp_ankle * ex + config.kd_ankle * dex);
+    const double flat = -per_toe_gain(config.kp_sole * m.sole_pitch[leg] + config.kd_sole * m.sole_pitch_rate[leg],
+                                      m.J.J_pitch[leg](0, 4));
+    return clamp(ankle + flat, -config.ankle_limit_Nm, config.ankle_limit_Nm);
+  };
+  if (ss) {
+    t << v_task[0], v_task[1], v_task[2], -v_task[3];
+    if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
+    put(0, u, ground_toe(0, 1.0));
+    t << v_task[4], v_task[5], v_task[6], -v_task[7];
+    if (!solve_leg(m.J, 1, t, u)) ++state.singular_legs;
+    // The swing foot's pitch output by its own motor alone (the foot's reflected inertia is a tenth
+    // of the hip's: the full 5 × 5 inverse would put the hip's gains on it through the coupling).
+    put(1, u, -per_toe_gain(v_task[8], m.J.J_pitch[1](0, 4)));
+    weight[0] = 1.0;
+    weight[1] = 0.0;
+  } else {
+    if (state.mode == WalkMode::kStep) {
+      // The weight moves onto the new stance leg over DS (it lands carrying little).
+      const double s = clamp(phase, 0.0, 1.0);
+      weight[0] = s;
+      weight[1] = 1.0 - s;
+    }
+    const Vec3 v_com(v_task[0], v_task[1], v_task[2]);
+    const Vec3 dtheta(-v_task[4], -v_task[5], v_task[3]);
+    for (int leg = 0; leg < 2; ++leg) {
+      const Vec3 dpos = v_com - dtheta.cross(m.r_foot[leg]);
+      t << dpos(0), dpos(1), dpos(2), -v_task[3];
+      if (!solve_leg(m.J, leg, t, u)) ++state.singular_legs;
+      put(leg, u, ground_toe(leg, weight[leg]));
+    }
+  }
+  // Gravity compensation Σ s_i J̄_{i,m}ᵀ M g (g = [0, 0, −9.81], heading axes = world z).
+  const Vec3 Mg(0.0, 0.0, -config.mass_kg * config.gravity_mps2);
+  for (int leg = 0; leg < 2; ++leg) {
+    const Vec5 ug = m.J.J_foot[leg].transpose() * (weight[leg] * Mg);  // foot column 0
+    for (int k = 0; k < kMotorsPerLeg; ++k) u_view[leg * kMotorsPerLeg + k] += ug(k);
+  }
+  double u_robot[kNumMotors];
+  unmirror_torques(u_view, state.stance, u_robot);
+  out.stance_weight[state.stance] = weight[0];
+  out.stance_weight[1 - state.stance] = weight[1];
+
+  // Start-up torque ramp, damping compensation, limits, finiteness.
+  const double ramp = config.torque_ramp_s > 0.0 ? clamp((state.t_s - 0.0) / config.torque_ramp_s, 0.0, 1.0) : 1.0;
+  for (int i = 0; i < kNumMotors; ++i) {
+    double tau = ramp * u_robot[i];
+    if (config.compensate_damping && finite(in.motor_qd_rad_s[i])) {
+      tau += ramp * config.damping_Nms_rad[i % kMotorsPerLeg] * in.motor_qd_rad_s[i];
+    }
+    if (!finite(tau)) {
+      tau = 0.0;
+      out.nonfinite_replaced = true;
+      ++state.nonfinite;
+    }
+    const double lim = config.torque_limit_Nm[i];
+    if (tau > lim || tau < -lim) out.saturated = true;
+    out.torque_Nm[i] = clamp(tau, -lim, lim);
+  }
+
+  out.mode = state.mode;
+  out.domain = state.domain;
+  out.stance = state.stance;
+  out.phase = phase;
+  out.num_outputs = n;
+  for (int i = 0; i < n; ++i) {
+    out.y[i] = y[i];
+    out.dy[i] = dy[i];
+    out.y_desired[i] = y_des[i];
+    out.dy_desired[i] = dy_des[i];
+  }
+}
+
+}  // namespace control

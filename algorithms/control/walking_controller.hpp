@@ -1,0 +1,160 @@
+#pragma once
+// The walking controller of paper Sec. III-B (firmware-grade: fixed-size, no heap, no I/O): the
+// virtual-constraint tracking controller
+//     u = −Y(q)⁻¹ (K_p y + K_d ẏ) + Σ_{i∈{L,R}} s_i J̄_{i,m}ᵀ M g,     s_L + s_R = 1,
+// on the baked gaits' outputs (algorithms/control/gait_outputs.hpp), with the step-to-step
+// foot-placement regulator Δp_nsf = K̃_p (v̄_k − v_ref) + K̃_d (v̄_k − v̄_{k−1}) on the swing outputs'
+// last Bézier coefficients, gait selection from the library by the commanded velocity, and a
+// motion transition that keeps the desired outputs and their rates continuous across every switch.
+//
+// Sub-modes (inside the supervisor's RUN; the caller resets the controller whenever RUN is left):
+//   kStand   double support on both feet, p̄_com over the feet's midpoint. Entered at start-up from
+//            whatever pose the robot is in: the targets move from the measured outputs to the
+//            standing ones over `stand_settle_s`, and the whole torque ramps from zero over
+//            `torque_ramp_s` (no step in the motor torques when RUN begins).
+//   kStep    stepping: each step is DS (duration T_ds, time based) then SS on the same stance leg
+//            until the swing foot's contact (classifier), the stance leg alternating. A velocity
+//            command of zero is stepping in place; any other is walking. A stand request while
+//            stepping ends the current step and returns to kStand at the next touchdown.
+//   kDamp    joint damping only (the operator's "null" switch position): τ = −d q̇.
+//
+// How the outputs become torques (Y⁻¹). Y is ∂y^a/∂θ_m with the pelvis orientation held (it is
+// measured, not commanded: paper III-B). Per leg the controller uses the 5 × 5 matrix
+//     A = [∂p_foot/∂θ_m (3 rows, world axes); ∂θ_hy/∂θ_m (1); ∂d_z/∂θ_m (1, sole pitch)],
+// invertible away from the straight knee, and solves A u_leg = t_leg for the leg's five torques:
+//   SS swing leg: t = [v_sw; −v_hy,sw; −v_pitch,sw] with v = K_p y + K_d ẏ of its outputs — exactly
+//                 u = −Y⁻¹ v for the rows (p̄_com − p_sw, θ_hy,sw, pitch), since ∂(p̄_com − p_sw)/∂θ
+//                 = −∂p_sw/∂θ.
+//   SS stance leg: the same with its 4 outputs (p̄_com − p_st, θ_hy,st); the 9 outputs leave the
+//                 stance foot motor free, so its row holds the stance sole flat (a weak PD on its
+//                 pitch): with the sole flat on the ground that row makes the foot motor the ankle
+//                 that moves p̄_com fore and aft, within the gait's own centre-of-pressure use.
+//   DS (6 outputs, 10 motors): with both feet on the ground the pelvis pose is what the 6 outputs
+//                 fix (position through p̄_com − p_st, yaw through the stance hip yaw, roll and
+//                 pitch). The task vector v is read as a small pelvis correction — translation
+//                 δp = −v_com, rotation δθ = (−v_roll, −v_pitch, +v_hy) about p̄_com — and each leg is
+//                 given the joint motion that realises it with its foot fixed in the world:
+//                 t_i = [v_com − δθ × r_i; −v_hy; −(δθ × d_i)_z] (r_i foot from p̄_com, d_i its sole
+//                 axis). So the 4 motors beyond the 6 outputs are held by the closed chain itself:
+//                 both feet's motors (sole pitch rows: the sole keeps its orientation in the world)
+//                 and the second leg's hip yaw and position rows, whose targets are the same rigid
+//                 pelvis motion, consistent with the fixed foot-to-foot vector (no internal force
+//                 is commanded between the feet). Why not a damped least-squares inverse with a
+//                 posture term: the posture target would fight the ground whenever the feet are not
+//                 where the posture assumed; the rigid-motion targets cannot.
+// Gravity compensation: J̄_{i,m}ᵀ (s_i M g) with J̄ the ankle pivot's motor Jacobian of the
+// undeflected leg (the same kinematics as the outputs: J̄ of paper eq. activeJacobian at zero
+// spring deflection with the tarsus tied to the knee; its foot column is zero). Joint damping of
+// the drives (parameter table) is compensated if enabled.
+#include <cstdint>
+
+#include "algorithms/control/gait_outputs.hpp"
+#include "gaits/gait_library.hpp"
+
+namespace control {
+
+constexpr int kNumMotors = 2 * kMotorsPerLeg;
+constexpr int kMaxOutputs = gaits::kSsOutputs;
+
+enum class WalkRequest : uint8_t { kStand, kStep, kDamp };
+enum class WalkMode : uint8_t { kInactive, kStand, kStep, kDamp };
+enum class Domain : uint8_t { kDoubleSupport, kSingleSupport };
+
+struct WalkingConfig {
+  const dynamics::CassieFullModel* model = nullptr;            // caller-owned, built once
+  const dynamics::CassieConstraintGeometry* geometry = nullptr;
+  const gaits::GaitLibrary* library = &gaits::kGaitLibrary;
+  double mass_kg = 33.32;             // paper III-B (M of the gravity term)
+  double gravity_mps2 = 9.81;
+  double tick_s = 0.0005;             // 2 kHz
+  // Task-space PD gains, DS (p̄_com − p_st xyz, θ_hy,st, roll, pitch) and SS (9 outputs).
+  // The damping gains are bounded by the drives' 3 ms torque delay (parameter table) acting on the
+  // motors' small reflected inertias; the facts' hardware gains are of the same order.
+  double kp_ds[gaits::kDsOutputs] = {400, 400, 600, 200, 900, 500};
+  double kd_ds[gaits::kDsOutputs] = {8, 8, 10, 4, 12, 6};
+  double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 300, 300, 300, 200, 25};
+  double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 5, 5, 5, 4, 2};
+  double kp_sole = 20.0, kd_sole = 1.0;   // foot-on-ground flat PD (sole pitch)
+  double kp_ankle = 400.0, kd_ankle = 10.0;  // ankle moment per metre of p̄_com x error [N·m/m]
+  double ankle_limit_Nm = 25.0;
+  double torque_ramp_s = 0.2;
+  double stand_settle_s = 1.0;
+  double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
+  double transition_s = 0.12;             // motion transition: offsets vanish over this time
+  double contact_min_phase = 0.6;         // SS ends on swing contact only after this phase
+  double ss_timeout_phase = 1.15;         // ... or at this phase without contact (fallback)
+  // Raibert regulator (control-estimation facts, hardware values), heading frame.
+  double reg_kp[2] = {0.03, 0.045};
+  double reg_kd[2] = {0.17, 0.225};
+  double reg_clamp_m[2] = {0.15, 0.10};
+  double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick
+  double command_rate_mps2 = 0.3;
+  double damping_Nms_rad[kMotorsPerLeg] = {1.0, 1.0, 1.0, 1.0, 1.0};  // compensation (parameter table)
+  bool compensate_damping = true;
+  double damp_mode_Nms_rad[kMotorsPerLeg] = {4, 4, 8, 8, 1};
+  double torque_limit_Nm[kNumMotors] = {};   // filled by make_walking_config
+};
+
+// Defaults with the torque limits and damping from the parameter table.
+WalkingConfig make_walking_config();
+
+struct WalkingInput {
+  double q_WB_wxyz[4];               // pelvis orientation (IMU)
+  double w_WB_B_rad_s[3];            // pelvis angular velocity, pelvis axes (gyro)
+  double motor_q_rad[kNumMotors];    // drive order (left hip roll .. foot, right ...)
+  double motor_qd_rad_s[kNumMotors];
+  bool contact[2];                   // estimator's classifier (left, right)
+  bool estimate_valid;
+  double v_H_m_s[2];                 // estimated pelvis velocity, heading frame (forward, left)
+  WalkRequest request;
+  double vx_command_mps, vy_command_mps;
+};
+
+// What one tick computed (also the plan-versus-execution log of host_sim).
+struct WalkingOutput {
+  double torque_Nm[kNumMotors];
+  WalkMode mode;
+  Domain domain;
+  int stance;                        // 0 left, 1 right
+  double phase;                      // s of the current domain
+  int num_outputs;
+  double y[kMaxOutputs], y_desired[kMaxOutputs];  // in the stance frame (right stance: mirrored)
+  double dy[kMaxOutputs], dy_desired[kMaxOutputs];
+  double stance_weight[2];           // s_L, s_R
+  bool saturated;
+  bool nonfinite_replaced;
+};
+
+struct WalkingState {
+  WalkMode mode = WalkMode::kInactive;
+  Domain domain = Domain::kDoubleSupport;
+  int stance = 0;
+  double t_s = 0.0;                  // controller clock since reset
+  double t_mode_s = 0.0;             // start of the mode
+  double t_domain_s = 0.0;           // start of the domain
+  double t_transition_s = 0.0;       // start of the motion transition
+  gaits::GaitLibraryEntry gait{};    // the current step's gait (stance frame), regulator applied
+  double offset[kMaxOutputs] = {};   // motion transition: y_d = B(s) + h(t) offset + ...
+  double offset_rate[kMaxOutputs] = {};
+  double stand_start[gaits::kDsOutputs] = {};
+  double last_y_desired[kMaxOutputs] = {}, last_dy_desired[kMaxOutputs] = {};
+  int last_num_outputs = 0;
+  bool stop_requested = false;
+  double vx_cmd = 0.0, vy_cmd = 0.0; // rate-limited command
+  double v_sum[2] = {0.0, 0.0};      // regulator: velocity summed over the step
+  int v_count = 0;
+  double v_prev[2] = {0.0, 0.0};
+  bool have_prev = false;
+  double last_dp[2] = {0.0, 0.0};
+  uint32_t steps = 0;
+  uint32_t ss_timeouts = 0;
+  uint32_t singular_legs = 0;
+  uint32_t nonfinite = 0;
+};
+
+void walking_reset(WalkingState& state);
+
+// One 2 kHz tick. Every torque is finite and within config.torque_limit_Nm.
+void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingState& state, WalkingOutput& out);
+
+}  // namespace control

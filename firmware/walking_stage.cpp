@@ -48,6 +48,12 @@ void walking_stage_run(bool run, const hal::SensorFrame& frame, const Estimate& 
     in.motor_q_rad[i] = frame.drive[i].position_rad;
     in.motor_qd_rad_s[i] = frame.drive[i].velocity_rad_s;
   }
+  for (int leg = 0; leg < 2; ++leg) {
+    in.shin_rad[leg] = frame.joint[3 * leg + 0].position_rad;
+    in.tarsus_rad[leg] = frame.joint[3 * leg + 1].position_rad;
+    in.shin_rad_s[leg] = frame.joint[3 * leg + 0].velocity_rad_s;
+    in.tarsus_rad_s[leg] = frame.joint[3 * leg + 1].velocity_rad_s;
+  }
   in.contact[0] = estimate.contact[0];
   in.contact[1] = estimate.contact[1];
   in.estimate_valid = estimate.valid;

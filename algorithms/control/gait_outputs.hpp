@@ -177,6 +177,7 @@ bool gait_outputs(const dynamics::CassieModel<kKind>& model, const dynamics::Cas
 struct LegMotorJacobians {
   Eigen::Matrix<double, 3, kMotorsPerLeg> J_foot[2];
   Eigen::Matrix<double, 1, kMotorsPerLeg> J_pitch[2];
+  double pitch_per_tarsus[2];  // ∂d_z/∂θ_tarsus (the shin spring's axis is parallel to it)
 };
 
 constexpr cassie::LegJoint kMotorJoint[kMotorsPerLeg] = {cassie::kHipRoll, cassie::kHipYaw, cassie::kHipPitch,
@@ -194,6 +195,7 @@ void leg_motor_jacobians(const dynamics::CassieModel<kKind>& model, const dynami
     dynamics::point_jacobian(model, kin, fb, origin, Jl, Ja);
     const Eigen::Vector3d d = kin.R_WB[fb] * geometry.sole_axis_foot[side];
     const int it = leg_v_index<kKind>(side, cassie::kTarsus);
+    out.pitch_per_tarsus[side] = Eigen::Vector3d(Ja.col(it)).cross(d)(2);
     for (int m = 0; m < kMotorsPerLeg; ++m) {
       const int iv = leg_v_index<kKind>(side, kMotorJoint[m]);
       Eigen::Vector3d lin = Jl.col(iv), ang = Ja.col(iv);

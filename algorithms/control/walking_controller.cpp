@@ -62,6 +62,7 @@ struct StanceView {
   double roll, pitch;
   double w_B[3];
   double q_m[kNumMotors], qd_m[kNumMotors];  // drive order, after mirroring
+  double shin[2], tarsus[2], shin_d[2], tarsus_d[2];
 };
 
 constexpr bool mirror_negates(int motor_in_leg) { return motor_in_leg == 0 || motor_in_leg == 1; }
@@ -78,6 +79,13 @@ void make_view(const WalkingInput& in, int stance, StanceView& view) {
   for (int i = 0; i < kNumMotors; ++i) {
     view.q_m[i] = in.motor_q_rad[i];
     view.qd_m[i] = in.motor_qd_rad_s[i];
+  }
+  for (int leg = 0; leg < 2; ++leg) {
+    const int src = stance == 1 ? 1 - leg : leg;  // shin and tarsus keep their sign in the mirror
+    view.shin[leg] = finite(in.shin_rad[src]) ? in.shin_rad[src] : 0.0;
+    view.tarsus[leg] = finite(in.tarsus_rad[src]) ? in.tarsus_rad[src] : 0.0;
+    view.shin_d[leg] = finite(in.shin_rad_s[src]) ? in.shin_rad_s[src] : 0.0;
+    view.tarsus_d[leg] = finite(in.tarsus_rad_s[src]) ? in.tarsus_rad_s[src] : 0.0;
   }
   if (stance == 1) {
     view.roll = -view.roll;
@@ -115,6 +123,7 @@ struct Measured {
   Vec3 sole_axis[2];  // unit sole axis, heading axes
   double sole_pitch[2], sole_pitch_rate[2];
   double toe_axis_y[2];  // y component (heading axes) of the foot joint's axis
+  Vec3 com_offset;       // whole-body centre of mass − p̄_com (undeflected model), heading axes
   bool ok;
 };
 
@@ -151,12 +160,26 @@ void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
                                                     m.yd_ss, unused);
   leg_motor_jacobians<kFull>(model, geometry, kin, m.J);
   const Vec3 com = kin.p_WB[0] + kin.R_WB[0] * Vec3(0.0, 0.0, kAverageComOffsetZ_m);
+  double mass = 0.0;
+  Vec3 moment = Vec3::Zero();
+  for (int b = 0; b < model.num_bodies && b < kBodies; ++b) {
+    const dynamics::SpatialInertia<double>& I = model.bodies[b].inertia;
+    mass += I.mass_kg;
+    moment += I.mass_kg * kin.p_WB[b] + kin.R_WB[b] * I.h;
+  }
+  m.com_offset = mass > 0.0 ? Vec3(moment / mass - com) : Vec3::Zero();
   for (int side = 0; side < 2; ++side) {
     const int fb = foot_body<kFull>(side);
     m.r_foot[side] = kin.p_WB[fb] - com;
     m.sole_axis[side] = kin.R_WB[fb] * geometry.sole_axis_foot[side];
-    m.sole_pitch[side] = m.sole_axis[side](2);
-    m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2);
+    // The real sole pitch: the undeflected leg's plus what the shin spring and the tarsus's own
+    // deflection (measured tarsus − rigid c − θ_k) turn the foot by (their axes are parallel).
+    const int ik = leg_v_index<kFull>(side, cassie::kKnee);
+    const double deflection = view.shin[side] + view.tarsus[side] - (geometry.knee_plus_tarsus_rad[side] - q(ik + 1));
+    const double deflection_rate = view.shin_d[side] + view.tarsus_d[side] + v(ik);
+    m.sole_pitch[side] = m.sole_axis[side](2) + m.J.pitch_per_tarsus[side] * deflection;
+    m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2) +
+                              m.J.pitch_per_tarsus[side] * deflection_rate;
     m.toe_axis_y[side] = (kin.R_WB[fb] * model.bodies[fb].axis)(1);
   }
 }
@@ -176,6 +199,29 @@ bool solve_leg(const LegMotorJacobians& J, int side, const Eigen::Vector4d& t, E
   }
   u = lu.solve(t);
   for (int i = 0; i < 4; ++i) {
+    if (!finite(u(i))) {
+      u.setZero();
+      return false;
+    }
+  }
+  return true;
+}
+
+// A foot on the ground: all five motors, A5 u = t5 with the sole-pitch row ∂d_z/∂θ appended, so
+// that the foot motor keeps the sole's orientation while the leg moves the pelvis over it.
+bool solve_ground_leg(const LegMotorJacobians& J, int side, const Eigen::Matrix<double, 5, 1>& t,
+                      Eigen::Matrix<double, 5, 1>& u) {
+  Eigen::Matrix<double, 5, 5> A;
+  A.topRows<3>() = J.J_foot[side];
+  A.row(3) << 0.0, 1.0, 0.0, 0.0, 0.0;
+  A.row(4) = J.J_pitch[side];
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
+  if (!(std::fabs(lu.determinant()) > 1e-6)) {
+    u.setZero();
+    return false;
+  }
+  u = lu.solve(t);
+  for (int i = 0; i < 5; ++i) {
     if (!finite(u(i))) {
       u.setZero();
       return false;
@@ -387,11 +433,13 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     gaits::GaitLibraryEntry g0;
     double pitch = 0.0;
     if (gaits::interpolate_gait(*config.library, 0.0, 0.0, g0) != gaits::GaitInterpolationStatus::kInvalidLibrary) {
-      pitch = gaits::bezier_value(g0.alpha_ds[5], 0.5);
+      pitch = config.stand_use_gait_pitch ? gaits::bezier_value(g0.alpha_ds[5], 0.5) : 0.0;
     }
     const Vec3 mid = -0.5 * (m.r_foot[0] + m.r_foot[1]);  // p̄_com − midpoint
     const Vec3 to_left = -m.r_foot[0];                    // p̄_com − p_L
-    const double target[gaits::kDsOutputs] = {to_left(0) - mid(0), to_left(1) - mid(1), stand_height(config),
+    // The whole-body centre of mass (not p̄_com) goes over the feet's midpoint.
+    const double target[gaits::kDsOutputs] = {to_left(0) - mid(0) - m.com_offset(0),
+                                              to_left(1) - mid(1) - m.com_offset(1), stand_height(config),
                                               0.0, 0.0, pitch};
     double sigma, dsigma;
     const double T = config.stand_settle_s > 0.0 ? config.stand_settle_s : 1.0;
@@ -466,12 +514,26 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     const double ankle = m.toe_axis_y[leg] * share * (config.kp_ankle * ex + config.kd_ankle * dex);
     const double flat = -per_toe_gain(config.kp_sole * m.sole_pitch[leg] + config.kd_sole * m.sole_pitch_rate[leg],
                                       m.J.J_pitch[leg](0, 4));
-    return clamp(ankle + flat, -config.ankle_limit_Nm, config.ankle_limit_Nm);
+    const double lim = config.ankle_lever_m * share * config.mass_kg * config.gravity_mps2;
+    return clamp(ankle, -lim, lim) + flat;
   };
+  Eigen::Matrix<double, 5, 1> t5, u5;
+  auto put5 = [&](int leg) {
+    for (int k = 0; k < 5; ++k) u_view[leg * kMotorsPerLeg + k] = clamp(u5(k), -1e4, 1e4);
+    const double lim = config.ankle_lever_m * config.mass_kg * config.gravity_mps2;
+    u_view[leg * kMotorsPerLeg + 4] = clamp(u5(4), -lim, lim);
+  };
+  auto flat = [&](int leg) { return config.kp_sole * m.sole_pitch[leg] + config.kd_sole * m.sole_pitch_rate[leg]; };
   if (ss) {
-    t << v_task[0], v_task[1], v_task[2], -v_task[3];
-    if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
-    put(0, u, ground_toe(0, 1.0));
+    if (config.rigid_ground_foot) {
+      t5 << v_task[0], v_task[1], v_task[2], -v_task[3], -flat(0);
+      if (!solve_ground_leg(m.J, 0, t5, u5)) ++state.singular_legs;
+      put5(0);
+    } else {
+      t << v_task[0], v_task[1], v_task[2], -v_task[3];
+      if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
+      put(0, u, ground_toe(0, 1.0));
+    }
     t << v_task[4], v_task[5], v_task[6], -v_task[7];
     if (!solve_leg(m.J, 1, t, u)) ++state.singular_legs;
     // The swing foot's pitch output by its own motor alone (the foot's reflected inertia is a tenth
@@ -486,13 +548,21 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       weight[0] = s;
       weight[1] = 1.0 - s;
     }
-    const Vec3 v_com(v_task[0], v_task[1], v_task[2]);
+    // Fore-aft, the legs pinned at the ankles cannot move p̄_com without turning about them: the
+    // hips' reaction would pitch the pelvis the wrong way. That row is the ankles' (ground_toe).
+    const Vec3 v_com(config.ds_leg_x_fraction * v_task[0], v_task[1], v_task[2]);
     const Vec3 dtheta(-v_task[4], -v_task[5], v_task[3]);
     for (int leg = 0; leg < 2; ++leg) {
       const Vec3 dpos = v_com - dtheta.cross(m.r_foot[leg]);
-      t << dpos(0), dpos(1), dpos(2), -v_task[3];
-      if (!solve_leg(m.J, leg, t, u)) ++state.singular_legs;
-      put(leg, u, ground_toe(leg, weight[leg]));
+      if (config.rigid_ground_foot) {
+        t5 << dpos(0), dpos(1), dpos(2), -v_task[3], -dtheta.cross(m.sole_axis[leg])(2) - flat(leg);
+        if (!solve_ground_leg(m.J, leg, t5, u5)) ++state.singular_legs;
+        put5(leg);
+      } else {
+        t << dpos(0), dpos(1), dpos(2), -v_task[3];
+        if (!solve_leg(m.J, leg, t, u)) ++state.singular_legs;
+        put(leg, u, ground_toe(leg, weight[leg]));
+      }
     }
   }
   // Gravity compensation Σ s_i J̄_{i,m}ᵀ M g (g = [0, 0, −9.81], heading axes = world z).

@@ -70,15 +70,23 @@ struct WalkingConfig {
   // Task-space PD gains, DS (p̄_com − p_st xyz, θ_hy,st, roll, pitch) and SS (9 outputs).
   // The damping gains are bounded by the drives' 3 ms torque delay (parameter table) acting on the
   // motors' small reflected inertias; the facts' hardware gains are of the same order.
-  double kp_ds[gaits::kDsOutputs] = {400, 400, 600, 200, 900, 500};
-  double kd_ds[gaits::kDsOutputs] = {8, 8, 10, 4, 12, 6};
+  double kp_ds[gaits::kDsOutputs] = {300, 300, 300, 200, 900, 2000};
+  double kd_ds[gaits::kDsOutputs] = {10, 10, 25, 4, 15, 10};
   double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 300, 300, 300, 200, 25};
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 5, 5, 5, 4, 2};
-  double kp_sole = 20.0, kd_sole = 1.0;   // foot-on-ground flat PD (sole pitch)
-  double kp_ankle = 400.0, kd_ankle = 10.0;  // ankle moment per metre of p̄_com x error [N·m/m]
-  double ankle_limit_Nm = 25.0;
+  double kp_sole = 200.0, kd_sole = 2.0;  // foot-on-ground flat PD (sole pitch) [N·m per unit]
+  // Ankle moment per metre (and m/s) of p̄_com x error, whole robot [N·m/m], shared by the legs in
+  // proportion to their weight: above M g h (≈ 260 N·m/rad at h ≈ 0.8 m, i.e. M g per metre) for
+  // the inverted pendulum on the ankles to be stable, and damped near critically.
+  double kp_ankle = 600.0, kd_ankle = 60.0;
+  double ds_leg_x_fraction = 0.0;        // share of the fore-aft task the DS legs take (rest: ankles)
+  // The ankle moment a line foot can take before it rolls onto its heel or toe: this lever arm
+  // times the leg's share of the weight (the sole's half length is 0.08 m; parameter table).
+  double ankle_lever_m = 0.05;
+  bool rigid_ground_foot = false;         // feet on the ground: 5 × 5 solve with the sole-pitch row
   double torque_ramp_s = 0.2;
   double stand_settle_s = 1.0;
+  bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level
   double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
   double transition_s = 0.12;             // motion transition: offsets vanish over this time
   double contact_min_phase = 0.6;         // SS ends on swing contact only after this phase
@@ -103,6 +111,8 @@ struct WalkingInput {
   double w_WB_B_rad_s[3];            // pelvis angular velocity, pelvis axes (gyro)
   double motor_q_rad[kNumMotors];    // drive order (left hip roll .. foot, right ...)
   double motor_qd_rad_s[kNumMotors];
+  double shin_rad[2], tarsus_rad[2];  // encoders (left, right): the real sole pitch of a loaded leg
+  double shin_rad_s[2], tarsus_rad_s[2];
   bool contact[2];                   // estimator's classifier (left, right)
   bool estimate_valid;
   double v_H_m_s[2];                 // estimated pelvis velocity, heading frame (forward, left)

@@ -280,6 +280,10 @@ void enter_stand(WalkingState& state, const Measured& m) {
   state.stance = 0;
   state.t_mode_s = state.t_s;
   for (int i = 0; i < gaits::kDsOutputs; ++i) state.stand_start[i] = m.y_ds[i];
+  // Frozen at entry: the offset moves with the legs, and a target that followed it would follow
+  // the error (a slow positive feedback measured in the lateral sway).
+  state.stand_com_offset[0] = m.com_offset(0);
+  state.stand_com_offset[1] = m.com_offset(1);
 }
 
 double stand_height(const WalkingConfig& config) {
@@ -438,8 +442,8 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     const Vec3 mid = -0.5 * (m.r_foot[0] + m.r_foot[1]);  // p̄_com − midpoint
     const Vec3 to_left = -m.r_foot[0];                    // p̄_com − p_L
     // The whole-body centre of mass (not p̄_com) goes over the feet's midpoint.
-    const double target[gaits::kDsOutputs] = {to_left(0) - mid(0) - m.com_offset(0),
-                                              to_left(1) - mid(1) - m.com_offset(1), stand_height(config),
+    const double target[gaits::kDsOutputs] = {to_left(0) - mid(0) - state.stand_com_offset[0],
+                                              to_left(1) - mid(1) - state.stand_com_offset[1], stand_height(config),
                                               0.0, 0.0, pitch};
     double sigma, dsigma;
     const double T = config.stand_settle_s > 0.0 ? config.stand_settle_s : 1.0;

@@ -70,8 +70,8 @@ struct WalkingConfig {
   // Task-space PD gains, DS (p̄_com − p_st xyz, θ_hy,st, roll, pitch) and SS (9 outputs).
   // The damping gains are bounded by the drives' 3 ms torque delay (parameter table) acting on the
   // motors' small reflected inertias; the facts' hardware gains are of the same order.
-  double kp_ds[gaits::kDsOutputs] = {300, 300, 300, 200, 900, 2000};
-  double kd_ds[gaits::kDsOutputs] = {10, 10, 25, 4, 15, 10};
+  double kp_ds[gaits::kDsOutputs] = {300, 600, 300, 200, 900, 2000};
+  double kd_ds[gaits::kDsOutputs] = {10, 20, 25, 4, 20, 10};
   double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 300, 300, 300, 200, 25};
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 5, 5, 5, 4, 2};
   double kp_sole = 200.0, kd_sole = 2.0;  // foot-on-ground flat PD (sole pitch) [N·m per unit]
@@ -147,6 +147,7 @@ struct WalkingState {
   double offset[kMaxOutputs] = {};   // motion transition: y_d = B(s) + h(t) offset + ...
   double offset_rate[kMaxOutputs] = {};
   double stand_start[gaits::kDsOutputs] = {};
+  double stand_com_offset[2] = {0.0, 0.0};
   double last_y_desired[kMaxOutputs] = {}, last_dy_desired[kMaxOutputs] = {};
   int last_num_outputs = 0;
   bool stop_requested = false;

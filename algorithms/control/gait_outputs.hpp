@@ -178,6 +178,7 @@ struct LegMotorJacobians {
   Eigen::Matrix<double, 3, kMotorsPerLeg> J_foot[2];
   Eigen::Matrix<double, 1, kMotorsPerLeg> J_pitch[2];
   double pitch_per_tarsus[2];  // ∂d_z/∂θ_tarsus (the shin spring's axis is parallel to it)
+  Eigen::Vector3d foot_per_tarsus[2], foot_per_shin[2];  // ∂p_foot/∂θ of the tarsus and shin spring
 };
 
 constexpr cassie::LegJoint kMotorJoint[kMotorsPerLeg] = {cassie::kHipRoll, cassie::kHipYaw, cassie::kHipPitch,
@@ -196,6 +197,12 @@ void leg_motor_jacobians(const dynamics::CassieModel<kKind>& model, const dynami
     const Eigen::Vector3d d = kin.R_WB[fb] * geometry.sole_axis_foot[side];
     const int it = leg_v_index<kKind>(side, cassie::kTarsus);
     out.pitch_per_tarsus[side] = Eigen::Vector3d(Ja.col(it)).cross(d)(2);
+    out.foot_per_tarsus[side] = Jl.col(it);
+    if constexpr (kKind == CassieModelKind::kFull) {
+      out.foot_per_shin[side] = Jl.col(leg_v_index<kKind>(side, cassie::kShin));
+    } else {
+      out.foot_per_shin[side].setZero();
+    }
     for (int m = 0; m < kMotorsPerLeg; ++m) {
       const int iv = leg_v_index<kKind>(side, kMotorJoint[m]);
       Eigen::Vector3d lin = Jl.col(iv), ang = Ja.col(iv);

@@ -122,6 +122,9 @@ struct Measured {
   Vec3 r_foot[2];     // foot origin − p̄_com, heading axes
   Vec3 sole_axis[2];  // unit sole axis, heading axes
   double sole_pitch[2], sole_pitch_rate[2];
+  double rp_rate[2];     // pelvis roll and pitch rates (stance frame)
+  Vec3 deflection_foot[2];  // how far the springs and tarsus deflection move the foot (heading axes)
+  Vec3 deflection_foot_rate[2];
   double toe_axis_y[2];  // y component (heading axes) of the foot joint's axis
   Vec3 com_offset;       // whole-body centre of mass − p̄_com (undeflected model), heading axes
   bool ok;
@@ -151,6 +154,8 @@ void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
   euler_zyx_rates(view.roll, view.pitch, view.w_B, rates);
   const double rp[2] = {view.roll, view.pitch};
   const double rp_d[2] = {rates[0], rates[1]};
+  m.rp_rate[0] = rates[0];
+  m.rp_rate[1] = rates[1];
   // No accelerations (a = null): rp_dd and ydd are not read or written.
   const double rp_dd[2] = {0.0, 0.0};
   double unused[kMaxOutputs];
@@ -177,6 +182,9 @@ void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
     const int ik = leg_v_index<kFull>(side, cassie::kKnee);
     const double deflection = view.shin[side] + view.tarsus[side] - (geometry.knee_plus_tarsus_rad[side] - q(ik + 1));
     const double deflection_rate = view.shin_d[side] + view.tarsus_d[side] + v(ik);
+    m.deflection_foot[side] = m.J.foot_per_tarsus[side] * (deflection - view.shin[side]) + m.J.foot_per_shin[side] * view.shin[side];
+    m.deflection_foot_rate[side] = m.J.foot_per_tarsus[side] * (deflection_rate - view.shin_d[side]) +
+                                   m.J.foot_per_shin[side] * view.shin_d[side];
     m.sole_pitch[side] = m.sole_axis[side](2) + m.J.pitch_per_tarsus[side] * deflection;
     m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2) +
                               m.J.pitch_per_tarsus[side] * deflection_rate;
@@ -247,8 +255,15 @@ void plan_outputs(const gaits::GaitLibraryEntry& g, Domain domain, double t_in_d
   const int n = ss ? gaits::kSsOutputs : gaits::kDsOutputs;
   for (int i = 0; i < n; ++i) {
     const double* a = ss ? g.alpha_ss[i] : g.alpha_ds[i];
-    yd[i] = gaits::bezier_value(a, s);
-    dyd[i] = (s >= 0.0 && s <= 1.0 && T > 0.0) ? gaits::bezier_d1(a, s) / T : 0.0;
+    if (s < 0.0 && T > 0.0) {
+      // Before the domain's start (the launch): the start extrapolated at its initial rate.
+      const double rate = gaits::bezier_d1(a, 0.0) / T;
+      yd[i] = gaits::bezier_value(a, 0.0) + rate * t_in_domain;
+      dyd[i] = rate;
+    } else {
+      yd[i] = gaits::bezier_value(a, s);
+      dyd[i] = (s >= 0.0 && s <= 1.0 && T > 0.0) ? gaits::bezier_d1(a, s) / T : 0.0;
+    }
   }
 }
 
@@ -264,7 +279,7 @@ void select_gait(const WalkingConfig& config, WalkingState& state) {
 // Starts a motion transition at time t: offsets so that B(s) + offset matches (y0, dy0) now.
 void start_transition(WalkingState& state, const WalkingConfig& config, int n, const double* y0, const double* dy0) {
   double yd[kMaxOutputs], dyd[kMaxOutputs], phase;
-  plan_outputs(state.gait, state.domain, 0.0, yd, dyd, &phase);
+  plan_outputs(state.gait, state.domain, -state.launch_s, yd, dyd, &phase);
   for (int i = 0; i < n; ++i) {
     state.offset[i] = y0[i] - yd[i];
     state.offset_rate[i] = dy0[i] - dyd[i];
@@ -362,12 +377,17 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     state.v_count = 0;
     state.have_prev = false;
     select_gait(config, state);
+    // Launch: the first step's DS is held at its start for launch_s while the motion transition
+    // shifts the weight from the standing pose onto the first stance leg and builds up the plan's
+    // lateral velocity (a step from rest otherwise starts without the sway the orbit needs).
+    state.launch_s = config.launch_s;
     start_transition(state, config, gaits::kDsOutputs, state.last_y_desired, state.last_dy_desired);
   }
   if (state.mode == WalkMode::kStep) {
     if (in.request == WalkRequest::kStand) state.stop_requested = true;
     const double t_dom = state.t_s - state.t_domain_s;
-    if (state.domain == Domain::kDoubleSupport && t_dom >= state.gait.ds_duration_s) {
+    if (state.domain == Domain::kDoubleSupport && t_dom >= state.gait.ds_duration_s + state.launch_s) {
+      state.launch_s = 0.0;
       // Lift-off is time based: the plan unloads the trailing foot by the end of DS.
       state.domain = Domain::kSingleSupport;
       state.t_domain_s = state.t_s;
@@ -381,6 +401,9 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
         dy0[i] = m.yd_ss[i];
       }
       start_transition(state, config, gaits::kSsOutputs, y0, dy0);
+      state.capture_view[0] = state.capture_view[1] = 0.0;
+      state.ss_roll_pitch[0] = gaits::bezier_value(state.gait.alpha_ds[4], 1.0);
+      state.ss_roll_pitch[1] = gaits::bezier_value(state.gait.alpha_ds[5], 1.0);
     } else if (state.domain == Domain::kSingleSupport) {
       const double T = state.gait.ss_duration_s;
       const double s = T > 0.0 ? t_dom / T : 1.0;
@@ -468,13 +491,29 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       for (int k = 0; k < 2; ++k) {
         const double vk = state.v_sum[k] / state.v_count;
         const double vprev = state.have_prev ? state.v_prev[k] : vk;
-        dp[k] = clamp(config.reg_kp[k] * (vk - vref[k]) + config.reg_kd[k] * (vk - vprev), -config.reg_clamp_m[k],
-                      config.reg_clamp_m[k]);
+        dp[k] = config.reg_kp[k] * (vk - vref[k]) + config.reg_kd[k] * (vk - vprev);
       }
     }
+    double dp_view[2] = {dp[0], state.stance == 1 ? -dp[1] : dp[1]};
+    if (ss) {
+      // Within the step: the capture offset of p̄_com's deviation from the plan (linear inverted
+      // pendulum, T_c = sqrt(h/g)), so that a step that started off its orbit ends under its COM:
+      // Δp += k_c (e + T_c ė) of p̄_com − p_st (x, y), stance frame, measured each tick.
+      double yp[kMaxOutputs], dyp[kMaxOutputs], ph;
+      plan_outputs(g, state.domain, state.t_s - state.t_domain_s, yp, dyp, &ph);
+      const double Tc = std::sqrt(yp[2] > 0.1 ? yp[2] / config.gravity_mps2 : 0.08);
+      const double a = config.capture_filter_s > config.tick_s ? config.tick_s / config.capture_filter_s : 1.0;
+      for (int k = 0; k < 2; ++k) {
+        const double raw = config.capture_gain[k] * ((y[k] - yp[k]) + Tc * (dy[k] - dyp[k]));
+        state.capture_view[k] += a * (clamp(raw, -config.reg_clamp_m[k], config.reg_clamp_m[k]) - state.capture_view[k]);
+        dp_view[k] += state.capture_view[k];
+      }
+    }
+    for (int k = 0; k < 2; ++k) dp_view[k] = clamp(dp_view[k], -config.reg_clamp_m[k], config.reg_clamp_m[k]);
+    dp[0] = dp_view[0];
+    dp[1] = state.stance == 1 ? -dp_view[1] : dp_view[1];
     state.last_dp[0] = dp[0];
     state.last_dp[1] = dp[1];
-    const double dp_view[2] = {dp[0], state.stance == 1 ? -dp[1] : dp[1]};
     gaits::GaitLibraryEntry shifted = g;
     if (ss) {
       for (int k = 0; k < 2; ++k) {
@@ -482,12 +521,21 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
         shifted.alpha_ss[4 + k][gaits::kBezierCoefficients - 1] -= dp_view[k];
       }
     }
-    plan_outputs(shifted, state.domain, state.t_s - state.t_domain_s, y_des, dy_des, &phase);
+    const double t_plan = state.t_s - state.t_domain_s - state.launch_s;
+    plan_outputs(shifted, state.domain, t_plan, y_des, dy_des, &phase);
+    if (phase < 0.0) phase = 0.0;
     double h0, h1, dh0, dh1;
-    hermite_fade(state.t_s - state.t_transition_s, config.transition_s, &h0, &h1, &dh0, &dh1);
+    hermite_fade(state.t_s - state.t_transition_s, state.launch_s > 0.0 ? state.launch_s : config.transition_s, &h0,
+                 &h1, &dh0, &dh1);
     for (int i = 0; i < n; ++i) {
       y_des[i] += h0 * state.offset[i] + h1 * state.offset_rate[i];
       dy_des[i] += dh0 * state.offset[i] + dh1 * state.offset_rate[i];
+    }
+    if (ss) {
+      // The swing foot's height is planned above the ground: with the stance leg compressed on its
+      // springs by δ (measured), p̄_com is δ lower, so p̄_com − p_sw (z) is δ shorter.
+      y_des[6] -= config.ss_stance_spring_compensation * m.deflection_foot[0](2);
+      dy_des[6] -= config.ss_stance_spring_compensation * m.deflection_foot_rate[0](2);
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -529,15 +577,27 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   };
   auto flat = [&](int leg) { return config.kp_sole * m.sole_pitch[leg] + config.kd_sole * m.sole_pitch_rate[leg]; };
   if (ss) {
-    if (config.rigid_ground_foot) {
-      t5 << v_task[0], v_task[1], v_task[2], -v_task[3], -flat(0);
-      if (!solve_ground_leg(m.J, 0, t5, u5)) ++state.singular_legs;
-      put5(0);
-    } else {
-      t << v_task[0], v_task[1], v_task[2], -v_task[3];
-      if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
-      put(0, u, ground_toe(0, 1.0));
-    }
+    // Stance leg: the pelvis orientation is not among the 9 outputs, but a PD on it through the stance
+    // leg is what keeps the hips' reactions from rolling and pitching the pelvis freely (the zero
+    // dynamics of the plan assume the exact model); held at the gait's DS-end roll and pitch. The
+    // fore-aft and lateral p̄_com − p_st are left to the stance ankle and to foot placement (the
+    // stance leg alone cannot move them without turning the pelvis), as on the robot.
+    const double rates_rp[2] = {m.rp_rate[0], m.rp_rate[1]};
+    const double v_roll = config.kp_ss_roll_pitch[0] * (m.y_ds[4] - state.ss_roll_pitch[0]) +
+                          config.kd_ss_roll_pitch[0] * rates_rp[0];
+    const double v_pitch = config.kp_ss_roll_pitch[1] * (m.y_ds[5] - state.ss_roll_pitch[1]) +
+                           config.kd_ss_roll_pitch[1] * rates_rp[1];
+    const Vec3 dtheta(-v_roll, -v_pitch, v_task[3]);
+    // Stance leg length on the deflected leg: the motors make up the springs' compression, which
+    // the simple model's plan does not have (the paper's Fig. 4 pelvis drop).
+    const double z_defl = y[2] - m.deflection_foot[0](2) * config.ss_stance_spring_compensation;
+    const double dz_defl = dy[2] - m.deflection_foot_rate[0](2) * config.ss_stance_spring_compensation;
+    const double v_z = kp[2] * (z_defl - y_des[2]) + kd[2] * (dz_defl - dy_des[2]);
+    const Vec3 dpos = Vec3(config.ss_stance_xy_fraction * v_task[0], config.ss_stance_xy_fraction * v_task[1],
+                           v_z) - dtheta.cross(m.r_foot[0]);
+    t << dpos(0), dpos(1), dpos(2), -v_task[3];
+    if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
+    put(0, u, ground_toe(0, 1.0));
     t << v_task[4], v_task[5], v_task[6], -v_task[7];
     if (!solve_leg(m.J, 1, t, u)) ++state.singular_legs;
     // The swing foot's pitch output by its own motor alone (the foot's reflected inertia is a tenth
@@ -546,9 +606,14 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     weight[0] = 1.0;
     weight[1] = 0.0;
   } else {
-    if (state.mode == WalkMode::kStep) {
-      // The weight moves onto the new stance leg over DS (it lands carrying little).
-      const double s = clamp(phase, 0.0, 1.0);
+    // Stance blending s_st + s_other = 1 from where the centre of mass is between the feet (its
+    // projection on the foot-to-foot line): the weight follows the body, so gravity compensation
+    // never pushes with a leg the plan is unloading, nor lets go of the one it is loading.
+    {
+      const Vec3 c_rel = m.com_offset - m.r_foot[1];        // COM − p_other
+      const Vec3 feet = m.r_foot[0] - m.r_foot[1];          // p_st − p_other
+      const double len2 = feet.head<2>().squaredNorm();
+      const double s = len2 > 1e-6 ? clamp(c_rel.head<2>().dot(feet.head<2>()) / len2, 0.0, 1.0) : 0.5;
       weight[0] = s;
       weight[1] = 1.0 - s;
     }

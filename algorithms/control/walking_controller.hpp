@@ -72,8 +72,12 @@ struct WalkingConfig {
   // motors' small reflected inertias; the facts' hardware gains are of the same order.
   double kp_ds[gaits::kDsOutputs] = {300, 600, 300, 200, 900, 2000};
   double kd_ds[gaits::kDsOutputs] = {10, 20, 25, 4, 20, 10};
-  double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 300, 300, 300, 200, 25};
-  double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 5, 5, 5, 4, 2};
+  double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 500, 500, 500, 200, 25};
+  double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 8, 8, 8, 4, 2};
+  double kp_ss_roll_pitch[2] = {900, 1500};   // SS pelvis roll and pitch through the stance leg
+  double kd_ss_roll_pitch[2] = {20, 10};
+  double ss_stance_spring_compensation = 1.0;  // 1: stance leg length on the measured (deflected) leg
+  double ss_stance_xy_fraction = 0.0;         // share of p̄_com − p_st (x, y) the stance leg takes
   double kp_sole = 200.0, kd_sole = 2.0;  // foot-on-ground flat PD (sole pitch) [N·m per unit]
   // Ankle moment per metre (and m/s) of p̄_com x error, whole robot [N·m/m], shared by the legs in
   // proportion to their weight: above M g h (≈ 260 N·m/rad at h ≈ 0.8 m, i.e. M g per metre) for
@@ -88,13 +92,16 @@ struct WalkingConfig {
   double stand_settle_s = 1.0;
   bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level
   double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
+  double launch_s = 0.6;                  // first step from standing: weight shift (see .cpp)
   double transition_s = 0.12;             // motion transition: offsets vanish over this time
-  double contact_min_phase = 0.6;         // SS ends on swing contact only after this phase
+  double contact_min_phase = 0.85;        // SS ends on swing contact only after this phase
   double ss_timeout_phase = 1.15;         // ... or at this phase without contact (fallback)
   // Raibert regulator (control-estimation facts, hardware values), heading frame.
   double reg_kp[2] = {0.03, 0.045};
   double reg_kd[2] = {0.17, 0.225};
-  double reg_clamp_m[2] = {0.15, 0.10};
+  double reg_clamp_m[2] = {0.20, 0.15};
+  double capture_filter_s = 0.03;           // low-pass of the capture offset (rates are noisy)
+  double capture_gain[2] = {1.0, 1.0};      // in-step capture offset (see walking_controller.cpp)
   double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick
   double command_rate_mps2 = 0.3;
   double damping_Nms_rad[kMotorsPerLeg] = {1.0, 1.0, 1.0, 1.0, 1.0};  // compensation (parameter table)
@@ -148,6 +155,8 @@ struct WalkingState {
   double offset_rate[kMaxOutputs] = {};
   double stand_start[gaits::kDsOutputs] = {};
   double stand_com_offset[2] = {0.0, 0.0};
+  double ss_roll_pitch[2] = {0.0, 0.0};
+  double launch_s = 0.0;                 // > 0 while the first step's DS is held (launch)  // SS pelvis roll and pitch targets (stance frame)
   double last_y_desired[kMaxOutputs] = {}, last_dy_desired[kMaxOutputs] = {};
   int last_num_outputs = 0;
   bool stop_requested = false;
@@ -157,6 +166,7 @@ struct WalkingState {
   double v_prev[2] = {0.0, 0.0};
   bool have_prev = false;
   double last_dp[2] = {0.0, 0.0};
+  double capture_view[2] = {0.0, 0.0};   // filtered capture offset, stance frame
   uint32_t steps = 0;
   uint32_t ss_timeouts = 0;
   uint32_t singular_legs = 0;

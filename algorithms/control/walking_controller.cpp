@@ -186,8 +186,7 @@ void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
     m.deflection_foot_rate[side] = m.J.foot_per_tarsus[side] * (deflection_rate - view.shin_d[side]) +
                                    m.J.foot_per_shin[side] * view.shin_d[side];
     m.sole_pitch[side] = m.sole_axis[side](2) + m.J.pitch_per_tarsus[side] * deflection;
-    m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2) +
-                              m.J.pitch_per_tarsus[side] * deflection_rate;
+    m.sole_pitch_rate[side] = dynamics::angular_velocity_W(kin, fb).cross(m.sole_axis[side])(2);  // collocated
     m.toe_axis_y[side] = (kin.R_WB[fb] * model.bodies[fb].axis)(1);
   }
 }
@@ -535,7 +534,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       // The swing foot's height is planned above the ground: with the stance leg compressed on its
       // springs by δ (measured), p̄_com is δ lower, so p̄_com − p_sw (z) is δ shorter.
       y_des[6] -= config.ss_stance_spring_compensation * m.deflection_foot[0](2);
-      dy_des[6] -= config.ss_stance_spring_compensation * m.deflection_foot_rate[0](2);
+
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -591,9 +590,11 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     // Stance leg length on the deflected leg: the motors make up the springs' compression, which
     // the simple model's plan does not have (the paper's Fig. 4 pelvis drop).
     const double z_defl = y[2] - m.deflection_foot[0](2) * config.ss_stance_spring_compensation;
-    const double dz_defl = dy[2] - m.deflection_foot_rate[0](2) * config.ss_stance_spring_compensation;
+    // Only the deflection's value, never its rate, is fed back: damping through the springs from
+    // motor torques 3 ms late is non-collocated and oscillated at ~25 Hz (measured).
+    const double dz_defl = dy[2];
     const double v_z = kp[2] * (z_defl - y_des[2]) + kd[2] * (dz_defl - dy_des[2]);
-    const Vec3 dpos = Vec3(config.ss_stance_xy_fraction * v_task[0], config.ss_stance_xy_fraction * v_task[1],
+    const Vec3 dpos = Vec3(config.ss_stance_xy_fraction[0] * v_task[0], config.ss_stance_xy_fraction[1] * v_task[1],
                            v_z) - dtheta.cross(m.r_foot[0]);
     t << dpos(0), dpos(1), dpos(2), -v_task[3];
     if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;

@@ -74,10 +74,10 @@ struct WalkingConfig {
   double kd_ds[gaits::kDsOutputs] = {10, 20, 25, 4, 20, 10};
   double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 500, 500, 500, 200, 25};
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 8, 8, 8, 4, 2};
-  double kp_ss_roll_pitch[2] = {900, 1500};   // SS pelvis roll and pitch through the stance leg
-  double kd_ss_roll_pitch[2] = {20, 10};
+  double kp_ss_roll_pitch[2] = {600, 1000};   // SS pelvis roll and pitch through the stance leg
+  double kd_ss_roll_pitch[2] = {10, 10};
   double ss_stance_spring_compensation = 1.0;  // 1: stance leg length on the measured (deflected) leg
-  double ss_stance_xy_fraction = 0.0;         // share of p̄_com − p_st (x, y) the stance leg takes
+  double ss_stance_xy_fraction[2] = {0.0, 1.0};        // share of p̄_com − p_st (x, y) the stance leg takes
   double kp_sole = 200.0, kd_sole = 2.0;  // foot-on-ground flat PD (sole pitch) [N·m per unit]
   // Ankle moment per metre (and m/s) of p̄_com x error, whole robot [N·m/m], shared by the legs in
   // proportion to their weight: above M g h (≈ 260 N·m/rad at h ≈ 0.8 m, i.e. M g per metre) for
@@ -99,7 +99,7 @@ struct WalkingConfig {
   // Raibert regulator (control-estimation facts, hardware values), heading frame.
   double reg_kp[2] = {0.03, 0.045};
   double reg_kd[2] = {0.17, 0.225};
-  double reg_clamp_m[2] = {0.20, 0.15};
+  double reg_clamp_m[2] = {0.25, 0.30};
   double capture_filter_s = 0.03;           // low-pass of the capture offset (rates are noisy)
   double capture_gain[2] = {1.0, 1.0};      // in-step capture offset (see walking_controller.cpp)
   double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick

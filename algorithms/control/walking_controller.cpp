@@ -55,16 +55,6 @@ void quaternion_roll_pitch(double roll, double pitch, double* quat) {
   quat[3] = -sr * sp;
 }
 
-// The robot as the stance-frame controller sees it: heading frame (yaw removed), and for a right
-// stance the left/right mirror image (legs swapped; roll, ω_x, ω_z, hip roll and hip yaw negated:
-// gait_model.hpp's relabelling), so every step is a left-stance step of the table.
-struct StanceView {
-  double roll, pitch;
-  double w_B[3];
-  double q_m[kNumMotors], qd_m[kNumMotors];  // drive order, after mirroring
-  double shin[2], tarsus[2], shin_d[2], tarsus_d[2];
-};
-
 constexpr bool mirror_negates(int motor_in_leg) { return motor_in_leg == 0 || motor_in_leg == 1; }
 
 void make_view(const WalkingInput& in, int stance, StanceView& view) {
@@ -114,23 +104,7 @@ void unmirror_torques(const double* u_view, int stance, double* u) {
   }
 }
 
-// Kinematic quantities of one tick in the stance frame.
-struct Measured {
-  double y_ds[gaits::kDsOutputs], yd_ds[gaits::kDsOutputs];
-  double y_ss[gaits::kSsOutputs], yd_ss[gaits::kSsOutputs];
-  LegMotorJacobians J;
-  Vec3 r_foot[2];     // foot origin − p̄_com, heading axes
-  Vec3 sole_axis[2];  // unit sole axis, heading axes
-  double sole_pitch[2], sole_pitch_rate[2];
-  double rp_rate[2];     // pelvis roll and pitch rates (stance frame)
-  Vec3 deflection_foot[2];  // how far the springs and tarsus deflection move the foot (heading axes)
-  Vec3 deflection_foot_rate[2];
-  double toe_axis_y[2];  // y component (heading axes) of the foot joint's axis
-  Vec3 com_offset;       // whole-body centre of mass − p̄_com (undeflected model), heading axes
-  bool ok;
-};
-
-void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
+void measure(const WalkingConfig& config, const StanceView& view, StanceMeasurement& m) {
   const dynamics::CassieFullModel& model = *config.model;
   const dynamics::CassieConstraintGeometry& geometry = *config.geometry;
   FullQ q = FullQ::Zero();
@@ -194,6 +168,17 @@ void measure(const WalkingConfig& config, const StanceView& view, Measured& m) {
 // The four hip and knee torques of one leg: A u = t with A = [∂p_foot/∂θ (3 rows); ∂θ_hy/∂θ] over
 // hip roll, hip yaw, hip pitch, knee. False (u zero) if A is (near) singular (straight knee) or the
 // result is not finite.
+}  // namespace
+
+bool measure_stance(const WalkingConfig& config, const WalkingInput& in, int stance, StanceMeasurement& m) {
+  StanceView view;
+  make_view(in, stance, view);
+  measure(config, view, m);
+  return m.ok;
+}
+
+namespace {
+
 bool solve_leg(const LegMotorJacobians& J, int side, const Eigen::Vector4d& t, Eigen::Vector4d& u) {
   Eigen::Matrix4d A;
   A.topRows<3>() = J.J_foot[side].leftCols<4>();
@@ -288,7 +273,7 @@ void start_transition(WalkingState& state, const WalkingConfig& config, int n, c
   (void)config;
 }
 
-void enter_stand(WalkingState& state, const Measured& m) {
+void enter_stand(WalkingState& state, const StanceMeasurement& m) {
   state.mode = WalkMode::kStand;
   state.domain = Domain::kDoubleSupport;
   state.stance = 0;
@@ -336,8 +321,20 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     state.vy_cmd += clamp(vy_target - state.vy_cmd, -dv, dv);
   }
 
+  // A fall (pelvis tilted beyond fall_tilt_rad) latches damping until the operator's null request
+  // (SB −1) clears it: a fallen robot must not keep stepping on the ground.
+  {
+    const double w = in.q_WB_wxyz[0], x = in.q_WB_wxyz[1], yq = in.q_WB_wxyz[2], z = in.q_WB_wxyz[3];
+    const double up_z = 1.0 - 2.0 * (x * x + yq * yq);  // z component of the pelvis z axis
+    const double n2 = w * w + x * x + yq * yq + z * z;
+    if (state.mode != WalkMode::kInactive && finite(up_z) && n2 > 0.5 && up_z < std::cos(config.fall_tilt_rad) * n2) {
+      if (!state.fallen) ++state.falls;
+      state.fallen = true;
+    }
+    if (in.request == WalkRequest::kDamp) state.fallen = false;
+  }
   // Damping on request: nothing else is computed.
-  if (in.request == WalkRequest::kDamp) {
+  if (in.request == WalkRequest::kDamp || state.fallen) {
     state.mode = WalkMode::kDamp;
     for (int i = 0; i < kNumMotors; ++i) {
       const double qd = finite(in.motor_qd_rad_s[i]) ? in.motor_qd_rad_s[i] : 0.0;
@@ -350,7 +347,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
 
   StanceView view;
   make_view(in, state.stance, view);
-  Measured m;
+  StanceMeasurement m;
   measure(config, view, m);
   if (!m.ok) {
     ++state.nonfinite;
@@ -663,6 +660,9 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     out.torque_Nm[i] = clamp(tau, -lim, lim);
   }
 
+  out.com_height_m = y[2] - m.deflection_foot[0](2);
+  out.com_height_plan_m = y_des[2];
+  out.stance_shin_rad = view.shin[0];
   out.mode = state.mode;
   out.domain = state.domain;
   out.stance = state.stance;

@@ -106,6 +106,7 @@ struct WalkingConfig {
   double command_rate_mps2 = 0.3;
   double damping_Nms_rad[kMotorsPerLeg] = {1.0, 1.0, 1.0, 1.0, 1.0};  // compensation (parameter table)
   bool compensate_damping = true;
+  double fall_tilt_rad = 0.8;             // pelvis tilt that counts as a fall (latches damping)
   double damp_mode_Nms_rad[kMotorsPerLeg] = {4, 4, 8, 8, 1};
   double torque_limit_Nm[kNumMotors] = {};   // filled by make_walking_config
 };
@@ -140,6 +141,9 @@ struct WalkingOutput {
   double stance_weight[2];           // s_L, s_R
   bool saturated;
   bool nonfinite_replaced;
+  double com_height_m;       // p̄_com − p_st (z) on the measured (deflected) stance leg
+  double com_height_plan_m;  // the plan's (Bézier) value
+  double stance_shin_rad;    // measured stance shin-spring deflection
 };
 
 struct WalkingState {
@@ -168,10 +172,43 @@ struct WalkingState {
   double last_dp[2] = {0.0, 0.0};
   double capture_view[2] = {0.0, 0.0};   // filtered capture offset, stance frame
   uint32_t steps = 0;
+  bool fallen = false;
+  uint32_t falls = 0;
   uint32_t ss_timeouts = 0;
   uint32_t singular_legs = 0;
   uint32_t nonfinite = 0;
 };
+
+// The robot as the stance-frame controller sees it: heading frame (yaw removed), and for a right
+// stance the left/right mirror image (legs swapped; roll, ω_x, ω_z, hip roll and hip yaw negated:
+// the optimizer's relabelling), so every step is a left-stance step of the table.
+struct StanceView {
+  double roll, pitch;
+  double w_B[3];
+  double q_m[kNumMotors], qd_m[kNumMotors];  // drive order, after mirroring
+  double shin[2], tarsus[2], shin_d[2], tarsus_d[2];
+};
+
+// What one tick measures in the stance frame: both domains' outputs and rates, the legs' motor
+// Jacobians, feet relative to p̄_com, the sole pitch of the real (deflected) leg.
+struct StanceMeasurement {
+  double y_ds[gaits::kDsOutputs], yd_ds[gaits::kDsOutputs];
+  double y_ss[gaits::kSsOutputs], yd_ss[gaits::kSsOutputs];
+  LegMotorJacobians J;
+  Eigen::Vector3d r_foot[2];     // foot origin − p̄_com, heading axes
+  Eigen::Vector3d sole_axis[2];  // unit sole axis, heading axes
+  double sole_pitch[2], sole_pitch_rate[2];
+  double rp_rate[2];             // pelvis roll and pitch rates (stance frame)
+  Eigen::Vector3d deflection_foot[2];  // how far the springs and the tarsus deflection move the foot
+  Eigen::Vector3d deflection_foot_rate[2];
+  double toe_axis_y[2];          // y component (heading axes) of the foot joint's axis
+  Eigen::Vector3d com_offset;    // whole-body centre of mass − p̄_com (undeflected model)
+  bool ok;
+};
+
+// The stance-frame measurement of `in` for stance leg `stance` (0 left, 1 right). False for a
+// degenerate orientation (m.ok).
+bool measure_stance(const WalkingConfig& config, const WalkingInput& in, int stance, StanceMeasurement& m);
 
 void walking_reset(WalkingState& state);
 

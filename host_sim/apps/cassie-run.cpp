@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::string aggregate = "{\"scenarios\": [\n";
+  std::string aggregate = "\"scenarios\": [\n";
+  std::string top_level;  // the walking scenario's summary (its name starts with "walking")
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const host_sim::Scenario& scenario = scenarios[i];
     const std::string dir = scenarios.size() == 1 ? out_dir : out_dir + "/" + scenario.name;
@@ -129,16 +130,31 @@ int main(int argc, char** argv) {
       return 1;
     }
     aggregate += summary + (i + 1 < scenarios.size() ? ",\n" : "\n");
+    if (top_level.empty() && scenario.name.rfind("walking", 0) == 0) top_level = summary;
     if (plots) plot(dir);
     std::printf("%-16s %5.2f s  %6.1fx real time (%5.1fx per CPU s)  mode %-10s  frames ok %u rejected %u missing %u  pelvis %.3f..%.3f m%s\n",
                 scenario.name.c_str(), result.sim_time_s, result.real_time_factor, result.cpu_real_time_factor,
                 fw::mode_name(result.supervisor.mode), result.input.frames_accepted, result.input.frames_rejected,
                 result.input.ticks_without_frame, result.min_pelvis_height_m, result.max_pelvis_height_m,
                 result.fell ? "  FELL" : "");
+    if (result.walking.step_time_s > 0.0) {
+      std::printf("%-16s steps %u  distance %.2f m  mean speed %.2f / %.2f m/s  speed error rms %.3f m/s  "
+                  "velocity estimate rms %.3f m/s  COM height rms %.4f m\n",
+                  "", result.walking.steps, result.walking.distance_m, result.walking.mean_forward_speed_mps,
+                  result.walking.mean_lateral_speed_mps, result.walking.speed_error_rms_mps,
+                  result.walking.velocity_estimate_rms_mps, result.walking.com_height_rms_error_m);
+    }
     if (!result.render_error.empty()) std::fprintf(stderr, "cassie-run: no frames: %s\n", result.render_error.c_str());
     if (result.frames_written) std::printf("%d frames in %s\n", result.frames_written, frames_dir.c_str());
   }
-  aggregate += "]}\n";
+  aggregate += "]";
+  // Top level: the walking scenario's own fields (with its "walking" metrics), then every scenario.
+  if (!top_level.empty()) {
+    const size_t close = top_level.rfind('}');
+    aggregate = top_level.substr(0, close) + ",\n  " + aggregate + "\n}\n";
+  } else {
+    aggregate = "{" + aggregate + "}\n";
+  }
   if (scenarios.size() > 1 && !write_text(out_dir + "/summary.json", aggregate)) {
     std::fprintf(stderr, "cassie-run: cannot write %s/summary.json\n", out_dir.c_str());
     return 1;

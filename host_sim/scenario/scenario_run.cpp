@@ -150,6 +150,8 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
     result->min_pelvis_height_m = std::fmin(result->min_pelvis_height_m, z);
     result->max_pelvis_height_m = std::fmax(result->max_pelvis_height_m, z);
     result->final_pelvis_height_m = z;
+    walking_metrics_update(&result->walking, sim.pelvis_truth(), fw::firmware_estimate(),
+                           fw::firmware_supervisor().mode == fw::Mode::kRun, 0.0005);
 
     const bool logging = !options.log_path.empty() || options.log_text != nullptr;
     if (logging && (tick + 1) % static_cast<uint64_t>(decimation) == 0) {
@@ -198,6 +200,7 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
   result->sim_step_mean_us = step_time.n ? step_time.sum_us / step_time.n : 0.0;
   result->sim_step_worst_us = step_time.worst_us;
   result->fell = result->min_pelvis_height_m < kFallHeight_m;
+  walking_metrics_finish(&result->walking);
   result->supervisor = fw::firmware_supervisor();
   result->input = fw::firmware_input_stats();
   result->output = fw::firmware_output_stats();
@@ -218,6 +221,35 @@ bool run_scenario(const Scenario& scenario, const RunOptions& options, RunResult
     result->tick_timing.push_back(t);
   }
   return true;
+}
+
+// The walking fields of summary.json (host_sim/scenario/walking_metrics.hpp). The control and
+// estimator worst cases are host wall times of fw::firmware_tick: ticks without the estimator
+// (sensor input + control) and the extra of the ticks with it over their mean.
+template <typename Field>
+void walking_fields(const RunResult& r, Field&& field) {
+  const WalkingSummary& w = r.walking;
+  double control_worst = 0.0, control_mean = 0.0, est_worst = 0.0;
+  for (const TickTiming& t : r.tick_timing) {
+    if (t.tasks.find("estimator") == std::string::npos && t.tasks.find("control") != std::string::npos) {
+      control_worst = std::fmax(control_worst, t.worst_us);
+      control_mean = t.mean_us;
+    }
+  }
+  for (const TickTiming& t : r.tick_timing) {
+    if (t.tasks.find("estimator") != std::string::npos) est_worst = std::fmax(est_worst, t.worst_us - control_mean);
+  }
+  field("distance_m", json_number(w.distance_m));
+  field("speed_error_rms_mps", json_number(w.speed_error_rms_mps));
+  field("steps", std::to_string(w.steps));
+  field("step_time_s", json_number(w.step_time_s));
+  field("mean_forward_speed_mps", json_number(w.mean_forward_speed_mps));
+  field("mean_lateral_speed_mps", json_number(w.mean_lateral_speed_mps));
+  field("control_worst_us", json_number(control_worst));
+  field("estimator_worst_us", json_number(est_worst));
+  field("velocity_estimate_rms_mps", json_number(w.velocity_estimate_rms_mps));
+  field("com_height_rms_error_m", json_number(w.com_height_rms_error_m));
+  field("spring_deflection_rms_error_rad", json_number(w.spring_deflection_rms_error_rad));
 }
 
 std::string summary_json(const Scenario& scenario, const RunResult& r) {
@@ -282,6 +314,7 @@ std::string summary_json(const Scenario& scenario, const RunResult& r) {
   field("mismatch", "{\"mass_scale\": " + json_number(scenario.mismatch.mass_scale) + ", \"spring_scale\": " +
                         json_number(scenario.mismatch.spring_scale) + ", \"friction_scale\": " +
                         json_number(scenario.mismatch.friction_scale) + "}");
+  walking_fields(r, [&](const char* key, const std::string& value) { field(key, value); });
   field("log_rows", std::to_string(r.log_rows));
   field("frames_written", std::to_string(r.frames_written), r.render_error.empty());
   if (!r.render_error.empty()) field("render_error", json_string(r.render_error), true);

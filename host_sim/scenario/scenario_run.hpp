@@ -12,6 +12,7 @@
 
 #include "firmware/firmware.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "host_sim/scenario/walking_metrics.hpp"
 
 namespace host_sim {
 
@@ -55,6 +56,7 @@ struct RunResult {
   uint64_t log_rows = 0;
   int frames_written = 0;
   std::string render_error;       // why no frames were written, if asked for
+  WalkingSummary walking;         // host_sim/scenario/walking_metrics.hpp
 };
 
 constexpr double kFallHeight_m = 0.5;

@@ -646,9 +646,9 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   // Start-up torque ramp, damping compensation, limits, finiteness.
   const double ramp = config.torque_ramp_s > 0.0 ? clamp((state.t_s - 0.0) / config.torque_ramp_s, 0.0, 1.0) : 1.0;
   for (int i = 0; i < kNumMotors; ++i) {
-    double tau = ramp * u_robot[i];
+    double tau = u_robot[i];
     if (config.compensate_damping && finite(in.motor_qd_rad_s[i])) {
-      tau += ramp * config.damping_Nms_rad[i % kMotorsPerLeg] * in.motor_qd_rad_s[i];
+      tau += config.damping_Nms_rad[i % kMotorsPerLeg] * in.motor_qd_rad_s[i];
     }
     if (!finite(tau)) {
       tau = 0.0;
@@ -657,9 +657,8 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     }
     const double lim = config.torque_limit_Nm[i];
     if (tau > lim || tau < -lim) out.saturated = true;
-    out.torque_Nm[i] = clamp(tau, -lim, lim);
+    out.torque_Nm[i] = ramp * clamp(tau, -lim, lim);  // the ramp scales what the drives can do
   }
-
   out.com_height_m = y[2] - m.deflection_foot[0](2);
   out.com_height_plan_m = y_des[2];
   out.stance_shin_rad = view.shin[0];

@@ -284,7 +284,9 @@ TEST(WalkingController, StartsAtZeroTorqueAndRampsUp) {
   control::WalkingState state;
   control::walking_reset(state);
   control::WalkingOutput out;
-  WalkingInput in = nominal_input();
+  WalkingInput in = nominal_input();  // at rest in that pose
+  for (double& v : in.motor_qd_rad_s) v = 0.0;
+  for (double& w : in.w_WB_B_rad_s) w = 0.0;
   control::walking_step(config, in, state, out);
   double first = 0.0;
   for (double t : out.torque_Nm) first = std::fmax(first, std::fabs(t));

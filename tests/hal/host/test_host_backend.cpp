@@ -14,11 +14,19 @@ namespace {
 
 struct Trace {
   double estop_at_s = -1.0;
+  bool damping_only = false;  // radio SB null (channel 9 = -1): the walking controller only damps
   double min_pelvis_height_m = 10.0;
 };
 
 void on_step(host_sim::CassieSim& sim, cassie_udp::CassieOut& /*out*/, uint64_t /*tick*/, void* context) {
   Trace& trace = *static_cast<Trace*>(context);
+  if (trace.damping_only) {
+    double radio[16] = {};
+    radio[8] = 1.0;   // SA released
+    radio[9] = -1.0;  // SB null
+    sim.set_radio(radio);
+    trace.damping_only = false;
+  }
   if (trace.estop_at_s >= 0.0 && sim.time_s() >= trace.estop_at_s) {
     double radio[16] = {};
     radio[8] = -1.0;
@@ -62,7 +70,9 @@ TEST(HostBackend, FirmwareReceivesEveryFrameAndRunsOnSimulatedSensors) {
 }
 
 TEST(HostBackend, UnpoweredRobotFallsWithTheFirmwareInTheLoop) {
+  // "Unpowered": the walking controller would stand the robot up, so SB asks for damping only.
   Trace trace;
+  trace.damping_only = true;
   run_closed_loop(1.5, false, trace);
   CHECK(hal::host::simulator()->pelvis_truth().p_WB_m[2] < 0.3);
   // The fall itself is not a sensor fault: every frame stayed plausible.

@@ -284,11 +284,18 @@ gaits: $(BUILD)/host/gait-opt $(BUILD)/host/gait-library $(BUILD)/host/gait-chec
 gait-selftest: $(BUILD)/host/gait-opt
 	@tools/gait_selftest.sh
 
-.PHONY: sim video
-# Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo):
-# build/sim/<name>/{log.csv,summary.json,*.png} and build/sim/summary.json over all of them.
+.PHONY: sim video figures
+# Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo), the walking
+# scenario first: build/sim/<name>/{log.csv,summary.json,*.png}, build/sim/summary.json (top level:
+# the walking scenario, then "scenarios"), and the paper's figures of the walking run.
 sim: host
-	build/host/cassie-run host_sim/scenarios/*.scn --out $(BUILD)/sim
+	build/host/cassie-run host_sim/scenarios/walking.scn $(filter-out host_sim/scenarios/walking.scn,$(wildcard host_sim/scenarios/*.scn)) --out $(BUILD)/sim
+	gnuplot -e "dir='$(BUILD)/sim/walking'" tools/plot_walking.gp
+
+# The paper's Figs. 5-8 (PNG) from the walking scenario (docs/walking.md): build/sim/walking/fig*.png.
+figures: host
+	build/host/cassie-run host_sim/scenarios/walking.scn --out $(BUILD)/sim/walking
+	gnuplot -e "dir='$(BUILD)/sim/walking'" tools/plot_walking.gp
 
 video: host
 	rm -rf $(BUILD)/video/frames

@@ -527,12 +527,6 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       y_des[i] += h0 * state.offset[i] + h1 * state.offset_rate[i];
       dy_des[i] += dh0 * state.offset[i] + dh1 * state.offset_rate[i];
     }
-    if (ss) {
-      // The swing foot's height is planned above the ground: with the stance leg compressed on its
-      // springs by δ (measured), p̄_com is δ lower, so p̄_com − p_sw (z) is δ shorter.
-      y_des[6] -= config.ss_stance_spring_compensation * m.deflection_foot[0](2);
-
-    }
   }
   for (int i = 0; i < n; ++i) {
     state.last_y_desired[i] = y_des[i];

@@ -70,8 +70,8 @@ struct WalkingConfig {
   // Task-space PD gains, DS (p̄_com − p_st xyz, θ_hy,st, roll, pitch) and SS (9 outputs).
   // The damping gains are bounded by the drives' 3 ms torque delay (parameter table) acting on the
   // motors' small reflected inertias; the facts' hardware gains are of the same order.
-  double kp_ds[gaits::kDsOutputs] = {300, 600, 300, 200, 900, 2000};
-  double kd_ds[gaits::kDsOutputs] = {10, 20, 25, 4, 20, 10};
+  double kp_ds[gaits::kDsOutputs] = {300, 1500, 300, 200, 900, 2000};
+  double kd_ds[gaits::kDsOutputs] = {10, 40, 25, 4, 20, 10};
   double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 500, 500, 500, 200, 25};
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 8, 8, 8, 4, 2};
   double kp_ss_roll_pitch[2] = {600, 1000};   // SS pelvis roll and pitch through the stance leg
@@ -92,7 +92,7 @@ struct WalkingConfig {
   double stand_settle_s = 1.0;
   bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level
   double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
-  double launch_s = 0.6;                  // first step from standing: weight shift (see .cpp)
+  double launch_s = 0.8;                  // first step from standing: weight shift (see .cpp)
   double transition_s = 0.12;             // motion transition: offsets vanish over this time
   double contact_min_phase = 0.85;        // SS ends on swing contact only after this phase
   double ss_timeout_phase = 1.15;         // ... or at this phase without contact (fallback)

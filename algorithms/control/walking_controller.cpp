@@ -404,7 +404,12 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       const double T = state.gait.ss_duration_s;
       const double s = T > 0.0 ? t_dom / T : 1.0;
       const int swing_leg = 1 - state.stance;  // robot side of the swing leg
-      const bool touchdown = in.contact[swing_leg] && s >= config.contact_min_phase;
+      // The classifier's contact (75 N / 5 ms on the estimated GRF) is believed only once the swing
+      // foot is kinematically near the stance foot's level (measured: a fast swing leg's spring
+      // deflection read as contact with the foot 24 cm behind and in the air).
+      const double swing_above_m = (m.y_ss[2] - m.deflection_foot[0](2)) - m.y_ss[6];
+      const bool near_ground = swing_above_m < config.touchdown_max_height_m;
+      const bool touchdown = in.contact[swing_leg] && s >= config.contact_min_phase && near_ground;
       const bool timeout = s >= config.ss_timeout_phase;
       if (touchdown || timeout) {
         if (timeout && !touchdown) ++state.ss_timeouts;

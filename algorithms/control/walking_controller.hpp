@@ -95,6 +95,7 @@ struct WalkingConfig {
   double launch_s = 0.8;                  // first step from standing: weight shift (see .cpp)
   double transition_s = 0.12;             // motion transition: offsets vanish over this time
   double contact_min_phase = 0.85;        // SS ends on swing contact only after this phase
+  double touchdown_max_height_m = 0.06;   // swing foot above the stance foot's level: no touchdown
   double ss_timeout_phase = 1.15;         // ... or at this phase without contact (fallback)
   // Raibert regulator (control-estimation facts, hardware values), heading frame.
   double reg_kp[2] = {0.03, 0.045};

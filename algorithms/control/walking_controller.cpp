@@ -199,29 +199,6 @@ bool solve_leg(const LegMotorJacobians& J, int side, const Eigen::Vector4d& t, E
   return true;
 }
 
-// A foot on the ground: all five motors, A5 u = t5 with the sole-pitch row ∂d_z/∂θ appended, so
-// that the foot motor keeps the sole's orientation while the leg moves the pelvis over it.
-bool solve_ground_leg(const LegMotorJacobians& J, int side, const Eigen::Matrix<double, 5, 1>& t,
-                      Eigen::Matrix<double, 5, 1>& u) {
-  Eigen::Matrix<double, 5, 5> A;
-  A.topRows<3>() = J.J_foot[side];
-  A.row(3) << 0.0, 1.0, 0.0, 0.0, 0.0;
-  A.row(4) = J.J_pitch[side];
-  const Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
-  if (!(std::fabs(lu.determinant()) > 1e-6)) {
-    u.setZero();
-    return false;
-  }
-  u = lu.solve(t);
-  for (int i = 0; i < 5; ++i) {
-    if (!finite(u(i))) {
-      u.setZero();
-      return false;
-    }
-  }
-  return true;
-}
-
 // Divides by the foot motor's own sole-pitch gain ∂d_z/∂θ_foot, floored away from zero.
 double per_toe_gain(double v, double J_toe) {
   const double floor = 0.2;
@@ -564,13 +541,6 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     const double lim = config.ankle_lever_m * share * config.mass_kg * config.gravity_mps2;
     return clamp(ankle, -lim, lim) + flat;
   };
-  Eigen::Matrix<double, 5, 1> t5, u5;
-  auto put5 = [&](int leg) {
-    for (int k = 0; k < 5; ++k) u_view[leg * kMotorsPerLeg + k] = clamp(u5(k), -1e4, 1e4);
-    const double lim = config.ankle_lever_m * config.mass_kg * config.gravity_mps2;
-    u_view[leg * kMotorsPerLeg + 4] = clamp(u5(4), -lim, lim);
-  };
-  auto flat = [&](int leg) { return config.kp_sole * m.sole_pitch[leg] + config.kd_sole * m.sole_pitch_rate[leg]; };
   if (ss) {
     // Stance leg: the pelvis orientation is not among the 9 outputs, but a PD on it through the stance
     // leg is what keeps the hips' reactions from rolling and pitching the pelvis freely (the zero
@@ -620,15 +590,9 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     const Vec3 dtheta(-v_task[4], -v_task[5], v_task[3]);
     for (int leg = 0; leg < 2; ++leg) {
       const Vec3 dpos = v_com - dtheta.cross(m.r_foot[leg]);
-      if (config.rigid_ground_foot) {
-        t5 << dpos(0), dpos(1), dpos(2), -v_task[3], -dtheta.cross(m.sole_axis[leg])(2) - flat(leg);
-        if (!solve_ground_leg(m.J, leg, t5, u5)) ++state.singular_legs;
-        put5(leg);
-      } else {
-        t << dpos(0), dpos(1), dpos(2), -v_task[3];
-        if (!solve_leg(m.J, leg, t, u)) ++state.singular_legs;
-        put(leg, u, ground_toe(leg, weight[leg]));
-      }
+      t << dpos(0), dpos(1), dpos(2), -v_task[3];
+      if (!solve_leg(m.J, leg, t, u)) ++state.singular_legs;
+      put(leg, u, ground_toe(leg, weight[leg]));
     }
   }
   // Gravity compensation Σ s_i J̄_{i,m}ᵀ M g (g = [0, 0, −9.81], heading axes = world z).

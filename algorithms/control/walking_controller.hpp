@@ -19,33 +19,38 @@
 //   kDamp    joint damping only (the operator's "null" switch position): τ = −d q̇.
 //
 // How the outputs become torques (Y⁻¹). Y is ∂y^a/∂θ_m with the pelvis orientation held (it is
-// measured, not commanded: paper III-B). Per leg the controller uses the 5 × 5 matrix
-//     A = [∂p_foot/∂θ_m (3 rows, world axes); ∂θ_hy/∂θ_m (1); ∂d_z/∂θ_m (1, sole pitch)],
-// invertible away from the straight knee, and solves A u_leg = t_leg for the leg's five torques:
-//   SS swing leg: t = [v_sw; −v_hy,sw; −v_pitch,sw] with v = K_p y + K_d ẏ of its outputs — exactly
-//                 u = −Y⁻¹ v for the rows (p̄_com − p_sw, θ_hy,sw, pitch), since ∂(p̄_com − p_sw)/∂θ
-//                 = −∂p_sw/∂θ.
-//   SS stance leg: the same with its 4 outputs (p̄_com − p_st, θ_hy,st); the 9 outputs leave the
-//                 stance foot motor free, so its row holds the stance sole flat (a weak PD on its
-//                 pitch): with the sole flat on the ground that row makes the foot motor the ankle
-//                 that moves p̄_com fore and aft, within the gait's own centre-of-pressure use.
+// measured, not commanded: paper III-B). Per leg the controller solves A u = t for hip roll, hip yaw,
+// hip pitch and knee, A = [∂p_foot/∂θ (3 rows, heading axes); ∂θ_hy/∂θ (1)] (invertible away from
+// the straight knee); the foot motor has its own row:
+//   SS swing leg: t = [v_sw; −v_hy,sw] with v = K_p y + K_d ẏ of its outputs — u = −Y⁻¹ v for the rows
+//                 p̄_com − p_sw and θ_hy,sw, since ∂(p̄_com − p_sw)/∂θ = −∂p_sw/∂θ — and the foot motor
+//                 −v_pitch / (∂d_z/∂θ_foot) for the sole pitch (its reflected inertia is a tenth of
+//                 the hip's: the coupled 5 × 5 inverse put the hip's gains on it and oscillated).
+//   SS stance leg: stance hip yaw and leg length (on the measured, deflected leg), and the pelvis roll
+//                 and pitch, which are not among the 9 outputs, held through the stance hip at the
+//                 gait's DS-end values (a rigid pelvis correction, as in DS); fore-aft p̄_com − p_st is
+//                 the stance ankle's, lateral the stance hip's and the foot placement's.
 //   DS (6 outputs, 10 motors): with both feet on the ground the pelvis pose is what the 6 outputs
-//                 fix (position through p̄_com − p_st, yaw through the stance hip yaw, roll and
-//                 pitch). The task vector v is read as a small pelvis correction — translation
-//                 δp = −v_com, rotation δθ = (−v_roll, −v_pitch, +v_hy) about p̄_com — and each leg is
-//                 given the joint motion that realises it with its foot fixed in the world:
-//                 t_i = [v_com − δθ × r_i; −v_hy; −(δθ × d_i)_z] (r_i foot from p̄_com, d_i its sole
-//                 axis). So the 4 motors beyond the 6 outputs are held by the closed chain itself:
-//                 both feet's motors (sole pitch rows: the sole keeps its orientation in the world)
-//                 and the second leg's hip yaw and position rows, whose targets are the same rigid
-//                 pelvis motion, consistent with the fixed foot-to-foot vector (no internal force
-//                 is commanded between the feet). Why not a damped least-squares inverse with a
-//                 posture term: the posture target would fight the ground whenever the feet are not
-//                 where the posture assumed; the rigid-motion targets cannot.
+//                 fix. The task vector is read as a small pelvis correction — translation δp = −v_com,
+//                 rotation δθ = (−v_roll, −v_pitch, +v_hy) about p̄_com — and each leg is given the
+//                 joint motion that realises it with its foot fixed in the world:
+//                 t_i = [v_com − δθ × r_i; −v_hy] (r_i foot from p̄_com). So the motors beyond the 6
+//                 outputs are held by the closed chain itself: the second leg's hip yaw and position
+//                 rows get the same rigid pelvis motion, consistent with the fixed foot-to-foot vector
+//                 (no internal force is commanded between the feet), and the two foot motors are the
+//                 ankles. Why not a damped least-squares inverse with a posture term: the posture
+//                 target would fight the ground whenever the feet are not where the posture assumed.
+//                 Fore-aft the legs take only ds_leg_x_fraction (0) of v_com: pinned at line feet,
+//                 their hips' reaction pitched the pelvis the wrong way (measured: a forward fall).
+//   Feet on the ground (both in DS, the stance foot in SS): the foot motor holds the sole flat (PD on
+//                 the real sole pitch: the undeflected leg's plus the measured spring and tarsus
+//                 deflection) and adds the ankle moment of the fore-aft p̄_com error, above M g per
+//                 metre (inverted pendulum on the ankles), clamped to what a line foot carries.
 // Gravity compensation: J̄_{i,m}ᵀ (s_i M g) with J̄ the ankle pivot's motor Jacobian of the
 // undeflected leg (the same kinematics as the outputs: J̄ of paper eq. activeJacobian at zero
-// spring deflection with the tarsus tied to the knee; its foot column is zero). Joint damping of
-// the drives (parameter table) is compensated if enabled.
+// spring deflection with the tarsus tied to the knee; its foot column is zero); s_i from where the
+// COM is between the feet in DS, 1 / 0 in SS. Joint damping of the drives (parameter table) is
+// compensated if enabled. Status and measurements: docs/walking.md.
 #include <cstdint>
 
 #include "algorithms/control/gait_outputs.hpp"
@@ -87,7 +92,6 @@ struct WalkingConfig {
   // The ankle moment a line foot can take before it rolls onto its heel or toe: this lever arm
   // times the leg's share of the weight (the sole's half length is 0.08 m; parameter table).
   double ankle_lever_m = 0.05;
-  bool rigid_ground_foot = false;         // feet on the ground: 5 × 5 solve with the sole-pitch row
   double torque_ramp_s = 0.2;
   double stand_settle_s = 1.0;
   bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level

@@ -9,4 +9,18 @@ namespace gaits {
 extern const GaitTable kGaitSteppingSimple;
 extern const GaitTable kGaitSteppingFull;
 
+// The swing sole's velocity at touchdown (world axes, the sole axis's midpoint): the seed authors'
+// stepping bounds (gait-design-facts: x, y within ±0.05 m/s, z in [−0.40, −0.10] m/s). The gait
+// optimizer's defaults (GaitSettings) and the gait checker's verdict both read these, so a table is
+// checked against the bounds it was solved with. The height rate over the last SS interval (what
+// the collocation nodes alone would not see: a late drop between the last two nodes) has the same
+// lower bound and may not be positive: the sole does not rise into the ground.
+struct GaitTouchdownBounds {
+  double vxy_max_mps;   // |v_x|, |v_y| ≤
+  double vz_lo_mps;     // v_z ≥
+  double vz_hi_mps;     // v_z ≤
+  double mean_rate_lo_mps, mean_rate_hi_mps;  // (z_N − z_{N−1}) / h of the last SS interval
+};
+constexpr GaitTouchdownBounds kGaitTouchdownBounds = {0.05, -0.40, -0.10, -0.40, 0.0};
+
 }  // namespace gaits

@@ -28,8 +28,9 @@ trap restore_tables ERR
 # and seeded it found 24.87 with every ordering and rounding probe tried (docs/gaits.md).
 "$bin/gait-opt" --model full --seed-simple --quiet --max-iter 3000 --table gaits/gait_table_stepping_full.cpp --symbol kGaitSteppingFull
 # The simple stepping gait is the (simple-model) library's vx = 0 entry: one solve writes both. The
-# default grid (v_x 0 … 0.6, v_y ±0.1 m/s) is where every entry passes the checker (docs/gaits.md).
-"$bin/gait-library" --out gaits/gait_library_table.cpp \
+# grid v_x 0 … 0.2, v_y ±0.1 m/s is where every entry passes the checker with the soft touchdowns
+# (issue 19: at v_x 0.4 and 0.6 the stance sole's torsion fails at touchdown, docs/gaits.md).
+"$bin/gait-library" --vx-max 0.2 --out gaits/gait_library_table.cpp \
   --stepping-table gaits/gait_table_stepping_simple.cpp kGaitSteppingSimple
 make --no-print-directory -s "$bin/gait-check"
 "$bin/gait-check"

@@ -376,6 +376,42 @@ constexpr double joint_speed_zero_torque_rad_s(const ActuatorParams& a) {
   return motor_no_load_speed_rad_s(a) / a.gear;
 }
 constexpr int kMotorTorqueDelaySamples = 6;  // facts: 6-sample (3 ms) delay line in the sim
+// The same motor model as a torque–speed envelope, joint side: the line through the stall torque
+// τ_stall = 2 gear ctrlmax (zero speed) and the no-load speed ω_0 = ωmax / gear (zero torque),
+// capped at the peak torque gear ctrlmax:
+//     |τ| ≤ min(τ_peak, τ_stall (1 − |ω| / ω_0))
+// (facts "Actuators": cassiemujoco.c's clamp(2 ctrlmax (1 − |ω|/ωmax), 0, ctrlmax), written on the
+// joint side, where ω_motor = gear ω_joint). Stall 225 / 225 / 390.4 / 390.4 / 90 N·m, no-load
+// 12.15 / 8.51 / 11.52 rad/s; the gait optimizer and the gait checker both use it.
+constexpr double joint_stall_torque_Nm(const ActuatorParams& a) { return 2.0 * joint_torque_limit_Nm(a); }
+constexpr double joint_no_load_speed_rad_s(const ActuatorParams& a) { return joint_speed_zero_torque_rad_s(a); }
+// The torque available at joint speed ω [rad/s] (0 beyond the no-load speed).
+constexpr double available_joint_torque_Nm(const ActuatorParams& a, double omega_rad_s) {
+  const double w = omega_rad_s < 0.0 ? -omega_rad_s : omega_rad_s;
+  const double line = joint_stall_torque_Nm(a) * (1.0 - w / joint_no_load_speed_rad_s(a));
+  const double peak = joint_torque_limit_Nm(a);
+  return line < 0.0 ? 0.0 : (line < peak ? line : peak);
+}
+
+// Passive joint damping the reduced models do not carry as joints: the foot crank (damping 1, a
+// passive joint of the simulation model, facts) turns with the foot through the plantar rod, at
+// θ̇_crank = r θ̇_foot, so it damps the foot by r² b_crank on top of the foot joint's own b. r is
+// the plantar four-bar's ratio from the loop geometry (crank hinge on the tarsus, rod hinge on the
+// crank, rod length, rod end on the foot: facts "Closed kinematic loops"), 1.0081 at the initial
+// foot angle −1.5968 rad and 1.0081–1.0098 over −2.0 … −1.2 rad (tests/gaits/optimizer checks it
+// against the geometry). The achilles rod's ball joint (damping 0.01) is left out: at the leg's
+// joint rates (≤ 10 rad/s) it is below 0.1 N·m.
+constexpr double kFootCrankRateRatio = 1.0081;
+// Viscous damping [N·m·s/rad] on leg joint j of the reduced (22- and 18-DOF) models, generalized
+// force −b θ̇_j, other than the leaf springs' (SpringConfig, in dynamics::cassie_spring_forces):
+// the joint's own from the table (1 on the motor joints, 0.1 on the tarsus) and, on the foot, the
+// crank's reflected through the plantar rod (≈ 2.02 in all).
+constexpr double reduced_joint_damping_Nms_per_rad(LegJoint j) {
+  if (j == kShin || j == kHeelSpring) return 0.0;
+  const double b = kLeftLeg[kJointBody[j]].damping_Nms_per_rad;
+  if (j != kFoot) return b;
+  return b + kFootCrankRateRatio * kFootCrankRateRatio * kLeftLeg[kBodyFootCrank].damping_Nms_per_rad;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Closed loops (facts "Closed kinematic loops")
@@ -427,6 +463,11 @@ constexpr Vec3 kImuSite_pelvis_m = {0.03155, 0.0, -0.07996};  // no rotation: IM
 constexpr double kFootCapsuleRadius_m = 0.02;
 constexpr Vec3 kFootToe_foot_m = {-0.052821, 0.092622, 0.0};
 constexpr Vec3 kFootHeel_foot_m = {0.069746, -0.010224, 0.0};
+// Where the sole touches the ground (the one definition for the gait optimizer, the gait checker
+// and the simulation model's foot geom): the foot capsule's lowest point. A sole in contact lies
+// flat (sole line horizontal: the contact rows hold its pitch at 0), so the whole toe–heel axis is
+// at this height above the ground, the capsule's radius: sole height = z(axis) − this.
+constexpr double kSoleAxisHeightInContact_m = kFootCapsuleRadius_m;
 
 // Collision geoms of the simulation model as written (capsule: size = radius, half-length; axis
 // = geom z). Only these collide; left leg contype 2 / conaffinity 4, right 4 / 2; pelvis and hip
@@ -451,7 +492,7 @@ constexpr CollisionGeom kLeftLegCollisionGeoms[kNumLegCollisionGeoms] = {
      {0.707107, 0.032494, -0.706360, 0.0}, 2, 4, 4, 2},
     {kBodyTarsus, GeomKind::kCapsule, 0.04, 0.210398, {0.197655, -0.035295, 0.00046},
      {0.707879, -0.015795, -0.706157, 0.0}, 2, 4, 4, 2},
-    {kBodyFoot, GeomKind::kCapsule, 0.02, 0.08, {0.0084625, 0.041199, 0.0},
+    {kBodyFoot, GeomKind::kCapsule, kFootCapsuleRadius_m, 0.08, {0.0084625, 0.041199, 0.0},
      {0.707107, -0.454520, -0.541675, 0.0}, 2, 4, 4, 2},
 };
 // Floor (Agility version): plane 5 x 5 (x 0.125 grid), condim 3, friction 1 0.005 0.0001.

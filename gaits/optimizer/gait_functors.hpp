@@ -9,7 +9,8 @@
 namespace gaits::opt {
 
 // C1 at a node of domain kDomain (paper eq. eom in the model's velocity coordinates):
-//   rows 0..nv−1:  ID(q, v, v̇) − F_s(q, v) − J_vᵀ λ        (+ the linear −B u block)
+//   rows 0..nv−1:  ID(q, v, v̇) − F_s(q, v) + b ∘ v − J_vᵀ λ   (+ the linear −B u block)
+// with b the table's joint damping (GaitModel::damping_Nms_per_rad).
 //   rows nv..:     J_v v̇ + J̇_v v = 0                        (ḧ_v = 0)
 // z = [x, ẋ, ẍ, λ]; nonlinear: x, ẋ.
 template <CassieModelKind kKind, CassieDomain kDomain>
@@ -35,6 +36,7 @@ struct DynamicsFunctor {
     const S* lambda = z + 3 * kNv;
     for (int i = 0; i < kNv; ++i) {
       S r = tau(i) - fs(i);
+      if (gm->damping_Nms_per_rad[i] != 0.0) r += gm->damping_Nms_per_rad[i] * v(i);  // − F_damping
       for (int c = 0; c < kNc; ++c) r -= hc.J(c, i) * lambda[c];
       f[i] = r;
     }
@@ -126,7 +128,8 @@ struct CollocationFunctor {
 };
 
 // Rows fixed at the first node of double support (after impact and relabelling):
-//   0..2  left (just landed) sole z, pitch, yaw;  3 left loop (Γ_f or Γ_s);  4..15 J_ds v⁺ = 0
+//   0..2  left (just landed) sole height (GaitModel::sole_height_m: the capsule's lowest point on
+//         the ground), pitch, yaw;  3 left loop (Γ_f or Γ_s);  4..15 J_ds v⁺ = 0
 //   (both feet at rest, loops consistent: the impact's post-impact condition);  16 step width
 //   y_left − y_right.
 // The right (old stance) foot and the right loop are NOT constrained at position level here: they
@@ -155,7 +158,7 @@ struct DoubleSupportStartFunctor {
     // pointing forward, where it wraps).
     const dynamics::Vector3<S> d = kin.R_WB[GM::foot_body(0)] * gm->geometry.sole_axis_foot[0].template cast<S>();
     using std::atan2;
-    f[0] = hc.gamma(2);
+    f[0] = GM::sole_height_m(hc.gamma(2));
     f[1] = hc.gamma(3);
     f[2] = atan2(-d(1), -d(0));
     f[3] = hc.gamma(10);
@@ -168,7 +171,8 @@ struct DoubleSupportStartFunctor {
   }
 };
 
-// Swing (right) sole height z [m] and yaw [rad] (heel → toe direction). z = [x]; nonlinear.
+// Swing (right) sole height above the ground [m] (GaitModel::sole_height_m), yaw [rad] (heel → toe
+// direction) and pitch (sine). z = [x]; nonlinear.
 template <CassieModelKind kKind>
 struct SwingFootFunctor {
   using GM = GaitModel<kKind>;
@@ -186,9 +190,56 @@ struct SwingFootFunctor {
     const dynamics::Vector3<S> p = dynamics::point_position_W(kin, GM::foot_body(1), r);
     const dynamics::Vector3<S> d = kin.R_WB[GM::foot_body(1)] * gm->geometry.sole_axis_foot[1].template cast<S>();
     using std::atan2;
-    f[0] = p(2);
+    f[0] = GM::sole_height_m(p(2));
     f[1] = atan2(-d(1), -d(0));  // heel → toe: 0 for a foot pointing forward
     f[2] = d(2);                 // sine of the sole line's inclination (the swing sole pitch output)
+  }
+};
+
+// Swing (right) sole velocity [m/s], world axes, of its axis midpoint (the touchdown bounds).
+// z = [x, ẋ]; all nonlinear.
+template <CassieModelKind kKind>
+struct SwingFootVelocityFunctor {
+  using GM = GaitModel<kKind>;
+  static constexpr int kNv = GM::kNv, kNq = GM::kNq;
+  static constexpr int kN = 2 * kNv;
+  static constexpr int kM = 3;
+  const GM* gm;
+  template <class S>
+  void operator()(const S* z, S* f) const {
+    Eigen::Matrix<S, kNq, 1> q;
+    Eigen::Matrix<S, kNv, 1> v;
+    nlp_to_model<S, kNq, kNv>(z, z + kNv, nullptr, q, &v, nullptr);
+    dynamics::TreeKinematics<S, GM::kBodies> kin;
+    dynamics::compute_kinematics(gm->model, q, v, kin);
+    const dynamics::Vector3<S> r = gm->geometry.sole_mid_foot_m[1].template cast<S>();
+    const dynamics::Vector3<S> p = dynamics::point_velocity_W(kin, GM::foot_body(1), r);
+    for (int i = 0; i < 3; ++i) f[i] = p(i);
+  }
+};
+
+// Mean height rate of the swing sole over one interval of duration h (fixed: T_ss is):
+// (z(x_b) − z(x_a)) / h. z = [x_a, x_b]; all nonlinear.
+template <CassieModelKind kKind>
+struct SwingFootMeanRateFunctor {
+  using GM = GaitModel<kKind>;
+  static constexpr int kNv = GM::kNv, kNq = GM::kNq;
+  static constexpr int kN = 2 * kNv;
+  static constexpr int kM = 1;
+  const GM* gm;
+  double inv_h;
+  template <class S>
+  void operator()(const S* z, S* f) const {
+    S height[2];
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Matrix<S, kNq, 1> q;
+      nlp_to_model<S, kNq, kNv>(z + k * kNv, nullptr, nullptr, q, nullptr, nullptr);
+      dynamics::TreeKinematics<S, GM::kBodies> kin;
+      dynamics::compute_poses(gm->model, q, kin);
+      const dynamics::Vector3<S> r = gm->geometry.sole_mid_foot_m[1].template cast<S>();
+      height[k] = dynamics::point_position_W(kin, GM::foot_body(1), r)(2);
+    }
+    f[0] = (height[1] - height[0]) * inv_h;
   }
 };
 

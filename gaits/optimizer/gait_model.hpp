@@ -47,6 +47,11 @@ struct GaitModel {
   dynamics::CassieModel<kKind> model_no_gravity;  // for D(q) Δv = ID(q, 0, Δv) at impact
   dynamics::CassieConstraintGeometry geometry;
   cassie::SpringConfig springs = cassie::kSpringsMujoco;
+  // Viscous damping b_i of each velocity coordinate besides the leaf springs' (F_s): generalized
+  // force −b_i v_i, from the parameter table (cassie::reduced_joint_damping_Nms_per_rad; 0 on the
+  // floating base). The simulator carries it; the equations of motion must too (issue 19: without
+  // it the stored torques missed up to 8.5 N·m at the knee and 10 N·m at the foot).
+  double damping_Nms_per_rad[kNv] = {};
   bool ok = false;
 
   GaitModel() {
@@ -59,7 +64,20 @@ struct GaitModel {
     model_no_gravity = model;
     model_no_gravity.gravity_mps2 = 0.0;
     geometry = dynamics::make_cassie_constraint_geometry();
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        cassie::LegJoint full = static_cast<cassie::LegJoint>(j);
+        if constexpr (kKind == CassieModelKind::kSimple) full = cassie::kSimpleToFull[j];
+        damping_Nms_per_rad[leg_index(side, j)] = cassie::reduced_joint_damping_Nms_per_rad(full);
+      }
+    }
     ok = s == dynamics::ModelStatus::kOk;
+  }
+  // Height of a sole above the ground from its axis point's z: the capsule's lowest point
+  // (cassie::kSoleAxisHeightInContact_m, the one definition).
+  template <typename S>
+  static S sole_height_m(const S& axis_z_m) {
+    return axis_z_m - S(cassie::kSoleAxisHeightInContact_m);
   }
   static constexpr int foot_body(int side) {
     return dynamics::cassie_body<kKind>(static_cast<cassie::LegSide>(side), CassieModelTraits<kKind>::kFoot);

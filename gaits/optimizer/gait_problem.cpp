@@ -45,6 +45,13 @@ std::string GaitSettings::hash() const {
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " base rate weight %.17g", base_rate_weight);
   }
+  {
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " touchdown %d %.17g %.17g %.17g %.17g %.17g %.17g envelope %d damping %d landing tube %.17g",
+                  touchdown_bounds ? 1 : 0, touchdown_node_margin_mps, touchdown_vxy_max_mps, touchdown_vz_lo_mps, touchdown_vz_hi_mps,
+                  touchdown_mean_rate_lo_mps, touchdown_mean_rate_hi_mps, torque_speed_envelope ? 1 : 0,
+                  joint_damping ? 1 : 0, output_tube_landing_scale);
+  }
   if (vy_mps != 0.0) {  // appended so the one-step (v_y = 0) hashes stay valid
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " vy %.17g", vy_mps);

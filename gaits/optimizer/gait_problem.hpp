@@ -45,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "gaits/gait_tables.hpp"
 #include "gaits/optimizer/gait_model.hpp"
 #include "gaits/optimizer/nlp_blocks.hpp"
 
@@ -109,6 +110,16 @@ struct GaitSettings {
   // "plan output error at nodes"). The tube keeps the plan on the Bézier it bakes; 0 disables it.
   double output_tube = 2e-3;
   double output_rate_tube = 5e-2;
+  // The tube at the last SS node, the landing, × this (1: the same tube). With the touchdown
+  // bounds the swing leg brakes in the last interval, and at the full tube the plan there sat up to
+  // 2 mm / 0.05 m/s off the Bézier the controller executes, i.e. its accelerations up to
+  // k_p · 2e-3 + k_d · 0.05 ≈ 4 m/s² off: the executed torques missed the plan's by 8.8 N·m at
+  // touchdown and the stance sole's torsion its bound by 0.6–1.9 N·m (build/host/gait-check,
+  // simple library v_x 0.4 and 0.6). Measured and not kept: 0.1 at the last two SS nodes, simple
+  // v_x 0.6 cold infeasible (877 iterations); 0.1 at the last node, every simple gait ~110
+  // iterations instead of ~25 and costs ×1.4–2.3 (v_x 0: 20.54 against 14.26; 0.6: 65.3 against
+  // 28.2). So the library stops below v_x 0.4 (docs/gaits.md).
+  double output_tube_landing_scale = 1.0;
   double torque_weight = 1e-4;       // gait-design-facts: 1e-4 weighted torque²
   // Weight of the pelvis angular rates (roll, pitch, yaw rates²) in the objective, next to the
   // paper's 1 on ṗ_b² (0: the paper's objective). Nothing in the paper's objective resists pelvis
@@ -126,6 +137,30 @@ struct GaitSettings {
   double max_base_rate_radps = 5.0;
   double max_passive_rate_radps = 30.0;
   double max_acceleration = 500.0;   // bound on every ẍ entry (keeps early iterates sane)
+  // Soft touchdowns (issue 19): the swing sole's velocity at the last SS node, x and y within
+  // ±touchdown_vxy_max, z in [touchdown_vz_lo, touchdown_vz_hi] (gaits::kGaitTouchdownBounds, the
+  // seed authors' values), and its mean height rate over the last SS interval in
+  // [touchdown_mean_rate_lo, touchdown_mean_rate_hi]. Without them every gait dropped the sole
+  // 4–8 cm in the last SS interval and landed at −2.0 to −2.4 m/s: the node velocity alone does not
+  // stop that, the trapezoidal rule puts the drop between the nodes. Off: touchdown_bounds = false.
+  bool touchdown_bounds = true;
+  double touchdown_vxy_max_mps = kGaitTouchdownBounds.vxy_max_mps;
+  double touchdown_vz_lo_mps = kGaitTouchdownBounds.vz_lo_mps;
+  double touchdown_vz_hi_mps = kGaitTouchdownBounds.vz_hi_mps;
+  double touchdown_mean_rate_lo_mps = kGaitTouchdownBounds.mean_rate_lo_mps;
+  double touchdown_mean_rate_hi_mps = kGaitTouchdownBounds.mean_rate_hi_mps;
+  // The node's velocity bounds are the table's shrunk by this margin: the executed sole (which
+  // follows the Bézier outputs, not the nodes) landed up to 0.025 m/s off the plan's lateral
+  // velocity (build/host/gait-check on the v_y ±0.1 library entries, margin 0: |v_y| 0.072–0.075
+  // against 0.05), the error source of the checker's plan velocity tolerances.
+  double touchdown_node_margin_mps = 0.02;
+  // The motors' torque–speed envelope |u| ≤ τ_stall (1 − |ω| / ω_0) at every node, on top of the
+  // peak torque (cassie::available_joint_torque_Nm; four linear rows per motor and node); it
+  // replaces the bound |ω| ≤ ω_0 it implies. Off: the separate speed bound at ω_0 (before issue 19).
+  bool torque_speed_envelope = true;
+  // Joint damping of the parameter table in the equations of motion
+  // (cassie::reduced_joint_damping_Nms_per_rad; the leaf springs' own is in F_s either way).
+  bool joint_damping = true;
   // Bound on the swing (right) leg's shin and heel spring accelerations at the SS nodes (full
   // model; 0: off). The light, unloaded swing foot on its heel spring (1250 N·m/rad, damping 0 in
   // the parameter table) is a stiff, nearly undamped mode that the trapezoidal rule at h = 20 ms

@@ -82,7 +82,7 @@ void GaitProblem<kKind>::standing_guess(std::vector<double>& xs) const {
   dynamics::TreeKinematics<double, GM::kBodies> kin;
   dynamics::compute_poses(gm_.model, q, kin);
   const Eigen::Vector3d p = dynamics::point_position_W(kin, GM::foot_body(0), gm_.geometry.sole_mid_foot_m[0]);
-  xs[2] = -p(2);
+  xs[2] = cassie::kSoleAxisHeightInContact_m - p(2);  // the capsule's lowest point on the ground
 }
 
 // The leaf-spring joints' NLP coordinates (shin, heel spring; left leg first). Empty for the
@@ -153,6 +153,7 @@ void GaitProblem<kKind>::build() {
   constexpr int nc_ds = dynamics::cassie_domain_rows(CassieDomain::kDoubleSupport);
   constexpr int nc_ss = dynamics::cassie_domain_rows(CassieDomain::kSingleSupportLeft);
   constexpr int nm = dynamics::kCassieNumMotors;
+  if (!st.joint_damping) std::fill(std::begin(gm_.damping_Nms_per_rad), std::end(gm_.damping_Nms_per_rad), 0.0);
   std::vector<double> x_stand;
   standing_guess(x_stand);
   const double weight_N = cassie::kTotalMass_kg * cassie::kGravity_m_s2;
@@ -180,7 +181,11 @@ void GaitProblem<kKind>::build() {
       x_hi[i] = b.limited ? b.range_hi_rad : 0.3;
       xd_max[i] = st.max_passive_rate_radps;
       for (const cassie::ActuatorParams& act : cassie::kLegActuators) {
-        if (act.joint == full_joint<kKind>(j)) xd_max[i] = cassie::joint_speed_zero_torque_rad_s(act);
+        // The no-load speed; with the torque–speed envelope it is implied (u = 0 at ω_0), and a
+        // bound on top would be a dependent active row there.
+        if (act.joint == full_joint<kKind>(j) && !st.torque_speed_envelope) {
+          xd_max[i] = cassie::joint_speed_zero_torque_rad_s(act);
+        }
       }
       if (full_joint<kKind>(j) == cassie::kHipYaw) {
         x_lo[i] = -st.hip_yaw_max_rad;
@@ -231,6 +236,27 @@ void GaitProblem<kKind>::build() {
                              0, 0, -st.torsion_arm_m, 0, 1,  0, 0, -st.torsion_arm_m, 0, -1};
     n.add_block(std::make_unique<LinearBlock>(range(v.lambda + foot_row, 5), range(r, 8), std::move(a)));
   };
+  // The motors' torque–speed envelope |u_m| ≤ τ_stall (1 − |ω_m| / ω_0) (cassie_parameters.hpp,
+  // the simulator's motor model), ω_m the motor joint's rate: four linear rows ±u ± (τ_stall/ω_0) ω
+  // ≤ τ_stall per motor, so the corner at ω = 0 needs no |·|.
+  auto torque_speed = [&](const NodeVars& v, const std::string& where) {
+    if (!st.torque_speed_envelope) return;
+    const int r = n.add_rows(4 * nm, -kInf, 0.0, "torque-speed " + where, 1.0 / kTorqueScale);
+    std::vector<int> vars, rows;
+    std::vector<double> a;
+    for (int m = 0; m < nm; ++m) {
+      const cassie::ActuatorParams& act = cassie::kLegActuators[m % 5];
+      const double stall = cassie::joint_stall_torque_Nm(act), slope = stall / cassie::joint_no_load_speed_rad_s(act);
+      const int w = v.xd + dynamics::cassie_motor_v_index<kKind>(m);
+      for (int c = 0; c < 4; ++c) {
+        n.g_lo[r + 4 * m + c] = -kInf;
+        n.g_hi[r + 4 * m + c] = stall;
+        const double su = c < 2 ? 1.0 : -1.0, sw = c % 2 == 0 ? 1.0 : -1.0;
+        n.add_block(std::make_unique<LinearBlock>(std::vector<int>{v.u + m, w}, std::vector<int>{r + 4 * m + c},
+                                                  std::vector<double>{su, sw * slope}));
+      }
+    }
+  };
   auto outputs_alpha = [&](int row, int n_out, int alpha, int t_var, int mode, double s) {
     for (int o = 0; o < n_out; ++o) {
       AlphaFunctor f{mode, s, st.kp, st.kd};
@@ -248,12 +274,12 @@ void GaitProblem<kKind>::build() {
 
   // The output tube at a node after the first (GaitSettings::output_tube): |y|, |ẏ| bounded.
   auto output_tube = [&](const NodeVars& v, auto functor, int n_out, int alpha, int t_var, double s,
-                         const std::string& where) {
+                         const std::string& where, double scale) {
     if (!(st.output_tube > 0.0)) return;
-    const int r = n.add_rows(2 * n_out, -st.output_tube, st.output_tube, where);
+    const int r = n.add_rows(2 * n_out, -scale * st.output_tube, scale * st.output_tube, where);
     for (int o = 0; o < n_out; ++o) {
-      n.g_lo[r + n_out + o] = -st.output_rate_tube;
-      n.g_hi[r + n_out + o] = st.output_rate_tube;
+      n.g_lo[r + n_out + o] = -scale * st.output_rate_tube;
+      n.g_hi[r + n_out + o] = scale * st.output_rate_tube;
     }
     n.add_block(ad(functor, cat({range(v.x, nv), range(v.xd, nv)}), range(r, 2 * n_out), 2 * nv));
     outputs_alpha(r, n_out, alpha, t_var, 1, s);
@@ -275,6 +301,7 @@ void GaitProblem<kKind>::build() {
                    range(out, n_out), 2 * nv));
     outputs_alpha(out, n_out, alpha, t_var, 0, s);
     friction(v, 0, st.friction_mu, dom + " " + k_label + " left");
+    torque_speed(v, dom + " " + k_label);
   };
   // What ties a node to the domain's start or to the node before it: at k = 0, y = ẏ = 0 exactly
   // (the HZD condition where the domain begins); after it, collocation from node k − 1 and the
@@ -290,7 +317,10 @@ void GaitProblem<kKind>::build() {
       return;
     }
     collocation(nodes[static_cast<size_t>(k - 1)], v, t_var, intervals, dom + " " + k_label);
-    output_tube(v, output_start, n_out, alpha, t_var, static_cast<double>(k) / intervals, dom + " tube " + k_label);
+    // The landing (last SS node): GaitSettings::output_tube_landing_scale.
+    const bool landing = n_out == kSsOutputs && k == intervals;
+    output_tube(v, output_start, n_out, alpha, t_var, static_cast<double>(k) / intervals, dom + " tube " + k_label,
+                landing ? st.output_tube_landing_scale : 1.0);
   };
 
   // One step's variables and every row but its closure (impact, relabelling), in that order:
@@ -453,6 +483,19 @@ void GaitProblem<kKind>::build() {
       // without the bound the optimum let it sink, cost 12.2391 instead of 12.2464.)
       if (k == N) n.g_lo[sw] = -kInf;
       n.add_block(ad(SwingFootFunctor<kKind>{&gm_}, range(v.x, nv), range(sw, 3), nv));
+      if (k == N && st.touchdown_bounds) {
+        // Soft touchdown (GaitSettings::touchdown_bounds): the sole's velocity at the last node and
+        // its mean height rate over the last interval (h = T_ss / N, T_ss fixed).
+        const double vxy = st.touchdown_vxy_max_mps - st.touchdown_node_margin_mps;
+        const int tv = n.add_rows(3, -vxy, vxy, "touchdown velocity");
+        n.g_lo[tv + 2] = st.touchdown_vz_lo_mps + st.touchdown_node_margin_mps;
+        n.g_hi[tv + 2] = st.touchdown_vz_hi_mps - st.touchdown_node_margin_mps;
+        n.add_block(ad(SwingFootVelocityFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}), range(tv, 3),
+                       2 * nv));
+        const int tr = n.add_rows(1, st.touchdown_mean_rate_lo_mps, st.touchdown_mean_rate_hi_mps, "touchdown mean rate");
+        n.add_block(ad(SwingFootMeanRateFunctor<kKind>{&gm_, N / st.ss_duration_s},
+                       cat({range(S.ss_nodes[static_cast<size_t>(k - 1)].x, nv), range(v.x, nv)}), {tr}, 2 * nv));
+      }
       node_links(S.ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, S.alpha_ss, S.t_ss, "ss",
                  k_label);
     }

@@ -66,8 +66,10 @@ struct GaitCheckConfig {
   double contact_force_tol_N = 1.0;         // f_z ≥ −1 N, friction/ZMP/torsion excess ≤ 1 N (× arm):
                                             // 0.3 % of body weight, the NLP's force residual scale
   double swing_angle_tol_rad = 1e-2;        // swing sole yaw/pitch beyond their band between nodes
-  double swing_ground_tol_m = 1e-3;         // swing sole z ≥ −1 mm: lift-off/touchdown instants sit
-                                            // on z = 0; 1 mm is below the sole capsule's radius
+  double swing_ground_tol_m = 1e-3;         // swing sole (capsule bottom) ≥ −1 mm, except in the
+                                            // last SS interval, the landing, where the sole comes
+                                            // down at 0.1–0.4 m/s and arriving early is the
+                                            // touchdown sole height's business (its tolerance)
   double tracking_tol = 1e-3;               // |y − B_α| ≤ 1 mm / 1 mrad: the PD (k_p 400, k_d 60)
                                             // only corrects the DS→SS state mismatch (≤ plan error)
   double periodic_pos_tol_m = 5e-3;         // O(h²) estimate ×~2; a step-to-step controller absorbs
@@ -79,6 +81,9 @@ struct GaitCheckConfig {
                                             // the event f_z = 0): up to half the 5 ms hold of the
                                             // firmware's contact classifier, which cannot see less
   double touchdown_height_tol_m = 5e-3;     // the impact is applied at T_ss wherever the sole is
+  double touchdown_velocity_tol_mps = 1e-2; // executed touchdown velocity beyond the table's bounds
+                                            // (gaits::kGaitTouchdownBounds; the NLP solves its
+                                            // nodes 0.02 m/s inside them)
   double plan_pos_tol_m = 5e-3;             // as the periodicity tolerances (same error source)
   double plan_angle_tol_rad = 2e-2;
   double plan_lin_vel_tol_mps = 5e-2;

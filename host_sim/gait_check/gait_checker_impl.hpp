@@ -19,6 +19,7 @@
 #include "algorithms/dynamics/mass_matrix.hpp"
 #include "algorithms/dynamics/tree_kinematics.hpp"
 
+#include "gaits/gait_tables.hpp"
 #include "host_sim/gait_check/gait_checker.hpp"
 
 namespace host_sim {
@@ -104,6 +105,7 @@ struct Checker {
   dynamics::CassieModel<kKind> model;
   dynamics::CassieConstraintGeometry geometry;
   cassie::SpringConfig springs = cassie::kSpringsMujoco;
+  VecV damping;                // joint damping besides the springs' (cassie::reduced_joint_damping_Nms_per_rad)
   Eigen::Matrix<double, kNv, kMotors> B;
   VecU torque_weight_inv;      // DS torque choice: (limit_m / largest limit)², see evaluate()
   double gamma_target[kNcDs];  // Γ* of the DS rows (sole poses at node 0, loops 0)
@@ -150,6 +152,13 @@ struct Checker {
         full_joint[j] = j;
       } else {
         full_joint[j] = cassie::kSimpleToFull[j];
+      }
+    }
+    damping.setZero();
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < kJ; ++j) {
+        damping(v_index(side, j)) =
+            cassie::reduced_joint_damping_Nms_per_rad(static_cast<cassie::LegJoint>(full_joint[j]));
       }
     }
     for (int i = 0; i < kNv; ++i) joint_limited[i] = false;
@@ -348,7 +357,8 @@ struct Checker {
     }
     dynamics::mass_matrix(model, kin, D, crba);
     dynamics::bias_forces(model, kin, h, rnea);
-    r0 = dynamics::cassie_spring_forces<double, kKind>(springs, q, v) - h;
+    // Passive forces: the leaf springs (F_s) and the table's joint damping −b ∘ v.
+    r0 = dynamics::cassie_spring_forces<double, kKind>(springs, q, v) - damping.cwiseProduct(v) - h;
     dynamics::HolonomicConstraints<double, kNc, kNv> hc;
     if (dynamics::cassie_domain_constraints<double, kKind, kDom>(model, geometry, q, kin, hc) !=
         dynamics::ConstraintStatus::kOk) {
@@ -476,6 +486,9 @@ struct Checker {
   GaitCheckReport report;
   Worst friction_x{true}, friction_y{true}, normal{false}, zmp{true}, torsion{true}, torque{true};
   Worst joint_limit{true}, swing_min{false}, swing_max{true}, track_ds{true}, track_ss{true};
+  Worst envelope{true};        // |u| − available torque at the joint's speed
+  Worst landing_min{false};    // swing sole height in the last SS interval
+  double last_interval_z = 0.0, last_interval_s = 0.0;  // swing sole height at the last SS interval's start
   Worst start_err_ds{true}, start_err_ss{true};
   Worst swing_yaw{true}, swing_pitch{true};  // |angle| − band
   Worst clear_window[3] = {Worst(false), Worst(false), Worst(false)};
@@ -506,10 +519,15 @@ struct Checker {
     }
   }
 
-  void check_state(const VecQ& q, const VecU& u, double t) {
+  void check_state(const VecQ& q, const VecV& v, const VecU& u, double t) {
     for (int m = 0; m < kMotors; ++m) {
-      const double limit = config.torque_limit_scale * cassie::joint_torque_limit_Nm(cassie::kLegActuators[m % 5]);
-      torque.update(std::fabs(u(m)) - limit, t, side_name(m / 5), cassie::kLegActuators[m % 5].name);
+      const cassie::ActuatorParams& act = cassie::kLegActuators[m % 5];
+      const double limit = config.torque_limit_scale * cassie::joint_torque_limit_Nm(act);
+      torque.update(std::fabs(u(m)) - limit, t, side_name(m / 5), act.name);
+      // The torque–speed envelope at the motor joint's rate (cassie::available_joint_torque_Nm).
+      const double omega = v(dynamics::cassie_motor_v_index<kKind>(m));
+      envelope.update(std::fabs(u(m)) - config.torque_limit_scale * cassie::available_joint_torque_Nm(act, omega), t,
+                      side_name(m / 5), act.name);
     }
     for (int side = 0; side < 2; ++side) {
       for (int j = 0; j < kJ; ++j) {
@@ -559,10 +577,16 @@ struct Checker {
     return (e0 + (ed0 - sigma * e0) * tau) * std::exp(sigma * tau);
   }
 
-  // Swing (right) sole midpoint height, from `kin` of the last evaluation.
+  // Swing (right) sole height above the ground, from `kin` of the last evaluation: its capsule's
+  // lowest point, the axis midpoint's z less cassie::kSoleAxisHeightInContact_m.
   double swing_height() const {
     const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
-    return dynamics::point_position_W(kin, fb, geometry.sole_mid_foot_m[1])(2);
+    return dynamics::point_position_W(kin, fb, geometry.sole_mid_foot_m[1])(2) - cassie::kSoleAxisHeightInContact_m;
+  }
+  // Swing (right) sole axis midpoint velocity [m/s], world axes, from `kin` of the last evaluation.
+  Eigen::Vector3d swing_velocity() const {
+    const int fb = dynamics::cassie_body<kKind>(cassie::LegSide::kRight, Traits::kFoot);
+    return dynamics::point_velocity_W(kin, fb, geometry.sole_mid_foot_m[1]);
   }
 
   // Swing (right) sole line's yaw (heel → toe, 0 pointing forward) and pitch (its inclination),
@@ -716,11 +740,16 @@ struct Checker {
         lifted = true;
       }
       check_contacts(s1.lambda.data(), num_feet, t);
-      check_state(q, s1.u, t);
+      check_state(q, v, s1.u, t);
       check_tracking(s1, kOut, dom.single_support, t, dom.t0_s, e0, ed0);
       if (dom.single_support) {
         const double z = swing_height();
-        swing_min.update(z, t, "right sole", "");
+        if (per_node > 0 && n == steps - per_node) {
+          last_interval_z = z;
+          last_interval_s = per_node * dt;
+        }
+        // The landing interval is bounded by the touchdown height tolerance instead (config).
+        (per_node > 0 && n > steps - per_node ? landing_min : swing_min).update(z, t, "right sole", "");
         swing_max.update(z, t, "right sole", "");
         double yaw_rad, pitch_rad;
         swing_sole_angles(yaw_rad, pitch_rad);
@@ -797,8 +826,10 @@ struct Checker {
     add("constraint", "zmp", "N m (|M_pitch| - l f_z)", zmp, tolN * table.bounds.half_sole_length_m);
     add("constraint", "torsion", "N m (|M_yaw| - a f_z)", torsion, tolN * table.bounds.torsion_arm_m);
     add("constraint", "torque limit", "N m (|u| - limit)", torque, 0.0);
+    add("constraint", "torque-speed envelope", "N m (|u| - available at |w|)", envelope, 0.0);
     add("constraint", "joint limit", "rad (beyond range)", joint_limit, 0.0);
     add("constraint", "swing height min", "m", swing_min, -config.swing_ground_tol_m);
+    add("constraint", "swing height min, last SS interval", "m", landing_min, -config.touchdown_height_tol_m);
     add("constraint", "swing height max", "m", swing_max, table.bounds.max_swing_height_m);
     add("constraint", "swing sole yaw", "rad (|yaw| - band)", swing_yaw, config.swing_angle_tol_rad);
     add("constraint", "swing sole pitch", "rad (|pitch| - band)", swing_pitch, config.swing_angle_tol_rad);
@@ -912,6 +943,7 @@ struct Checker {
     // Touchdown: right sole height before the impact, then the inelastic impact into DS.
     dynamics::compute_kinematics(model, q, v, kin);
     const double touchdown_z = swing_height();
+    const Eigen::Vector3d touchdown_v = swing_velocity();
     VecV v_plus;
     Eigen::Matrix<double, kNcDs, 1> impulse;
     if (dynamics::cassie_impact<double, kKind, CassieDomain::kDoubleSupport>(model, geometry, q, v, v_plus, impulse,
@@ -937,6 +969,22 @@ struct Checker {
 
     add_value("periodicity", "touchdown sole height", "m (|z|)", "right sole", std::fabs(touchdown_z),
               config.touchdown_height_tol_m, true, T);
+    // Soft touchdown (gaits::kGaitTouchdownBounds, the bounds the NLP solves with), executed.
+    const gaits::GaitTouchdownBounds& tb = gaits::kGaitTouchdownBounds;
+    const double tol = config.touchdown_velocity_tol_mps;
+    add_value("constraint", "touchdown velocity x", "m/s (|v_x|)", "right sole", std::fabs(touchdown_v(0)),
+              tb.vxy_max_mps + tol, true, T);
+    add_value("constraint", "touchdown velocity y", "m/s (|v_y|)", "right sole", std::fabs(touchdown_v(1)),
+              tb.vxy_max_mps + tol, true, T);
+    add_value("constraint", "touchdown velocity z (fastest)", "m/s (v_z)", "right sole", touchdown_v(2),
+              tb.vz_lo_mps - tol, false, T);
+    add_value("constraint", "touchdown velocity z (slowest)", "m/s (v_z)", "right sole", touchdown_v(2),
+              tb.vz_hi_mps + tol, true, T);
+    const double mean_rate = last_interval_s > 0.0 ? (touchdown_z - last_interval_z) / last_interval_s : 0.0;
+    add_value("constraint", "touchdown mean rate, last SS interval (fastest)", "m/s", "right sole", mean_rate,
+              tb.mean_rate_lo_mps - tol, false, T);
+    add_value("constraint", "touchdown mean rate, last SS interval (rising)", "m/s", "right sole", mean_rate,
+              tb.mean_rate_hi_mps + tol, true, T);
     add("periodicity", "periodic base position", "m", per.pos, config.periodic_pos_tol_m);
     add("periodicity", "periodic base angles", "rad", per.ang, config.periodic_angle_tol_rad);
     add("periodicity", "periodic joint angles", "rad", per.joint, config.periodic_angle_tol_rad);

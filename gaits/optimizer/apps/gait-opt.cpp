@@ -8,6 +8,8 @@
 // --hessian picks the step's Hessian model (gaits/optimizer/ipopt_solver.hpp; default gauss-newton).
 // --check runs IPOPT's derivative checker at the initial point (first order; second order too with
 // --hessian exact) and no iterations.
+// --no-touchdown, --no-envelope, --no-damping drop issue 19's touchdown bounds, torque–speed
+// envelope and joint damping (to measure what each costs).
 // --ds, --ss, --lift and --swing-spring-accel override the model's default settings
 // (gaits/optimizer/gait_problem.hpp has what each means and what was measured with it).
 #include <cstdio>
@@ -56,12 +58,15 @@ int main(int argc, char** argv) {
     }
     else if (a == "--ss" && i + 1 < argc) settings.ss_intervals = std::atoi(argv[++i]);
     else if (a == "--swing-spring-accel" && i + 1 < argc) settings.swing_spring_max_accel_radps2 = std::atof(argv[++i]);
+    else if (a == "--no-touchdown") settings.touchdown_bounds = false;
+    else if (a == "--no-envelope") settings.torque_speed_envelope = false;
+    else if (a == "--no-damping") settings.joint_damping = false;
     else {
       std::fprintf(stderr, "usage: %s --model simple|full [--vx M_PER_S] [--vy M_PER_S] [--pelvis-z LO HI]\n"
                    "          [--hessian lbfgs|exact|gauss-newton]\n"
                    "          [--seed-simple] [--quiet]\n"
                    "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
-                   "          [--swing-spring-accel RAD_PER_S2]\n"
+                   "          [--swing-spring-accel RAD_PER_S2] [--no-touchdown] [--no-envelope] [--no-damping]\n"
                    "          [--table FILE --symbol NAME]\n", argv[0]);
       return 2;
     }

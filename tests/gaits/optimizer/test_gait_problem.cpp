@@ -29,6 +29,11 @@ GaitSettings small_grid(double vy_mps) {
   GaitSettings st = gaits::opt::default_gait_settings(CassieModelKind::kSimple);
   st.ds_intervals = 2;
   st.ss_intervals = 2;
+  // Without the touchdown rows: at SS 2 (and 3) the landing from the clearance nodes cannot meet
+  // them (SS 2: 0.1 m in the last 0.2 s is −0.5 m/s, beyond the mean-rate bound; SS 3 did not
+  // converge in 1000 iterations). Their independence on the real grid is make gait-selftest's
+  // `gait-opt --model simple --rank`.
+  st.touchdown_bounds = false;
   st.vx_mps = kVx_mps;
   st.vy_mps = vy_mps;
   return st;

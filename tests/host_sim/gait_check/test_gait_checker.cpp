@@ -200,14 +200,15 @@ TEST(GaitChecker, PassesTheBakedFullTable) {
   CHECK(item(r, "plan output error at nodes").value <= 2e-3 + 1e-6);
 }
 
-// The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.01 rad further forward
+// The lift is the event f_z = 0 of the right sole: pitching the pelvis 0.02 rad further forward
 // in DS (the interior Bézier coefficients, so DS still meets SS) unloads the right foot early;
 // the checker lifts it there (f_z = 0 to the bisection's precision, never a pull on the ground)
-// and reports how early (measured: 4.3 ms on the current table, 6.8 ms before the simple model's
-// pelvis-rate weight): beyond the 2.5 ms tolerance, below the 9 ms a gross error would give.
+// and reports how early (measured: 4.2 ms on the current table; with 0.01 rad 4.3 ms before issue
+// 19's soft touchdowns, 6.8 ms before the simple model's pelvis-rate weight, and under 2.5 ms
+// since): beyond the 2.5 ms tolerance, below the 9 ms a gross error would give.
 TEST(GaitChecker, LiftsAtTheForceZeroCrossingAndReportsAnEarlyLift) {
   auto t = std::make_unique<gaits::GaitTable>(gaits::kGaitSteppingSimple);
-  for (int c = 1; c + 1 < gaits::kBezierCoefficients; ++c) t->alpha_ds[5][c] += 0.01;
+  for (int c = 1; c + 1 < gaits::kBezierCoefficients; ++c) t->alpha_ds[5][c] += 0.02;
   const host_sim::GaitCheckReport r = host_sim::check_gait(*t, {});
   CHECK(r.status == host_sim::GaitCheckStatus::kOk);
   CHECK_FALSE(r.pass);

@@ -93,6 +93,8 @@ class SimModel {
     if (m_ != nullptr) mj_deleteModel(m_);
   }
   bool ok() const { return ok_ && m_ != nullptr; }
+  // qpos address of a side's foot-crank joint.
+  int crank_qpos(int side) const { return m_->jnt_qposadr[leg_[side].crank_joint]; }
   int nq() const { return m_->nq; }
   int nv() const { return m_->nv; }
 
@@ -392,4 +394,48 @@ TEST(GaitMujocoResidual, TheNlpsDynamicsMatchTheSimulationModelsInverseDynamicsA
   CHECK_TEXT(worst_static < 1.0, where_static.c_str());
   CHECK(worst_undamped > 1.0);
   CHECK_TEXT(worst < 1.5, where.c_str());
+}
+
+// cassie::kFootCrankRateRatio (the crank's damping reflected on the foot) against the simulation
+// model's plantar loop as MuJoCo closes it: dθ_crank/dθ_foot by central differences of the map Φ,
+// at the initial configuration's foot angle (−1.5968 rad) and over −2.0 … −1.2 rad, both legs.
+TEST(GaitMujocoResidual, TheFootCrankRateRatioIsThePlantarLoopsOwn) {
+  SimModel sim;
+  CHECK_TEXT(sim.ok(), "simulation model");
+  VecQ q = VecQ::Zero();
+  q(2) = 1.0;
+  q(3) = 1.0;
+  for (int s = 0; s < 2; ++s) {
+    for (int j = 0; j < Traits::kJointsPerLeg; ++j) {
+      q(7 + s * Traits::kJointsPerLeg + j) = cassie::initial_leg_angle(static_cast<cassie::LegSide>(s),
+                                                                       static_cast<cassie::LegJoint>(j));
+    }
+  }
+  // Continuation from the initial foot angle outward, each closure warm from the last (Newton
+  // from afar may find the loop's other branch).
+  std::vector<double> warm;
+  sim.map(q, warm);
+  auto ratio = [&](int side, double foot_rad) {
+    const double eps = 1e-6;
+    const int foot = side == 0 ? 7 + cassie::kFoot : 7 + Traits::kJointsPerLeg + cassie::kFoot;
+    VecQ qa = q, qb = q;
+    qa.data()[foot] = foot_rad - eps;
+    qb.data()[foot] = foot_rad + eps;
+    std::vector<double> a = warm, b = warm;
+    sim.map(qa, a);
+    sim.map(qb, b);
+    warm = a;
+    const size_t c = static_cast<size_t>(sim.crank_qpos(side));
+    return (b[c] - a[c]) / (2.0 * eps);
+  };
+  for (int side = 0; side < 2; ++side) {
+    for (const double step : {-0.05, 0.05}) {
+      sim.map(q, warm);
+      for (double f = -1.5968; f >= -2.0 - 1e-9 && f <= -1.2 + 1e-9; f += step) {
+        const double r = std::fabs(ratio(side, f));
+        if (f == -1.5968) DOUBLES_EQUAL(cassie::kFootCrankRateRatio, r, 2e-4);
+        CHECK_TEXT(r > cassie::kFootCrankRateRatio - 2e-4 && r < 1.0100, std::to_string(r).c_str());
+      }
+    }
+  }
 }

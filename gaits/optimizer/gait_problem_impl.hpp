@@ -242,14 +242,11 @@ void GaitProblem<kKind>::build() {
   auto torque_speed = [&](const NodeVars& v, const std::string& where) {
     if (!st.torque_speed_envelope) return;
     const int r = n.add_rows(4 * nm, -kInf, 0.0, "torque-speed " + where, 1.0 / kTorqueScale);
-    std::vector<int> vars, rows;
-    std::vector<double> a;
     for (int m = 0; m < nm; ++m) {
       const cassie::ActuatorParams& act = cassie::kLegActuators[m % 5];
       const double stall = cassie::joint_stall_torque_Nm(act), slope = stall / cassie::joint_no_load_speed_rad_s(act);
       const int w = v.xd + dynamics::cassie_motor_v_index<kKind>(m);
       for (int c = 0; c < 4; ++c) {
-        n.g_lo[r + 4 * m + c] = -kInf;
         n.g_hi[r + 4 * m + c] = stall;
         const double su = c < 2 ? 1.0 : -1.0, sw = c % 2 == 0 ? 1.0 : -1.0;
         n.add_block(std::make_unique<LinearBlock>(std::vector<int>{v.u + m, w}, std::vector<int>{r + 4 * m + c},

@@ -8,6 +8,8 @@
 // --hessian picks the step's Hessian model (gaits/optimizer/ipopt_solver.hpp; default gauss-newton).
 // --check runs IPOPT's derivative checker at the initial point (first order; second order too with
 // --hessian exact) and no iterations.
+// --no-touchdown, --no-envelope, --no-damping drop issue 19's touchdown bounds, torque–speed
+// envelope and joint damping (to measure what each costs).
 // --ds, --ss, --lift and --swing-spring-accel override the model's default settings
 // (gaits/optimizer/gait_problem.hpp has what each means and what was measured with it).
 #include <cstdio>
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
       "          [--seed-simple] [--quiet]\n"
       "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
       "          [--swing-spring-accel RAD_PER_S2] [--rate-weight W]\n"
+      "          [--no-touchdown] [--no-envelope] [--no-damping]\n"
       "          [--table FILE --symbol NAME]\n";
   // The model first: the other options override its default settings.
   static const char* const kModels[] = {"simple", "full", nullptr};
@@ -80,6 +83,9 @@ int main(int argc, char** argv) {
     else if (args.is("--lift")) {
       if (args.take_double(0.0, 2000.0, &settings.lift_unload_N)) args.take_double(0.0, 5.0, &settings.lift_friction_mu);
     } else if (args.is("--swing-spring-accel")) args.take_double(0.0, 1e7, &settings.swing_spring_max_accel_radps2);
+    else if (args.is("--no-touchdown")) settings.touchdown_bounds = false;
+    else if (args.is("--no-envelope")) settings.torque_speed_envelope = false;
+    else if (args.is("--no-damping")) settings.joint_damping = false;
     else args.unknown();
   }
   if (!args.ok()) {

@@ -34,7 +34,11 @@ struct Accuracy {
   int estimates = 0;
   uint32_t constrained = 0;
   bool fell = false;
+  double fell_at_s = NAN;       // first time the true pelvis was below kOnFeetHeight_m (comparison ends)
 };
+
+// Below this true pelvis height the robot is falling (standing ≈ 1.0 m, the plans 0.9–1.0 m).
+constexpr double kOnFeetHeight_m = 0.8;
 
 // Default scenario: the walking scenario once it exists, else the held robot pushed about.
 std::string scenario_path() {
@@ -94,6 +98,12 @@ Accuracy measure(const std::string& path, double seconds, const estimation::EkfC
     std::istringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    // Compared while the robot is on its feet: once its true pelvis is below kOnFeetHeight_m it is
+    // falling (feet slide, contacts are lost), which is not what the estimator is specified for.
+    if (row[column["pelvis_p_WB_z_m"]] < kOnFeetHeight_m) {
+      a.fell_at_s = row[column["time_s"]];
+      break;
+    }
     const bool new_estimate = !previous.empty() && (row[ev] != previous[ev] || row[ev + 1] != previous[ev + 1]);
     if (new_estimate && row[column["time_s"]] >= from_s && row[column["fw_mode"]] >= 0) {
       double d2 = 0.0;
@@ -148,14 +158,17 @@ TEST(EstimatorAccuracy, VelocityAndHeightAgainstTheSimulatorTruthForEachDriftBou
               from_s, a[0].estimates, estimation::EkfConfig{}.drift_constraint ? "bound on" : "bound off");
   for (int k = 0; k < 3; ++k) {
     std::printf("    %-20s height drift %+.4f m  velocity RMS %.4f m/s (max %.3f)  tilt max %.2f deg  "
-                "constrained updates %u%s\n",
+                "constrained updates %u%s",
                 names[k], a[k].height_drift_m, a[k].velocity_rms_m_s, a[k].velocity_max_m_s, a[k].tilt_max_deg,
                 a[k].constrained, a[k].fell ? "  FELL" : "");
+    if (std::isfinite(a[k].fell_at_s)) std::printf(" (compared until t = %.2f s)", a[k].fell_at_s);
+    std::printf("\n");
   }
   const estimation::EkfConfig defaults;
   const int chosen = !defaults.drift_constraint ? 0
                      : defaults.drift_reference == estimation::EkfConfig::DriftReference::kPreviousUpdate ? 1 : 2;
   CHECK(a[chosen].estimates > 100);
+  CHECK(a[chosen].seconds > 2.0);  // at least 2 s on its feet: standing and the first steps
   CHECK(a[chosen].velocity_rms_m_s < 0.05);
   CHECK(std::fabs(a[chosen].height_drift_m) < 0.02);
 }

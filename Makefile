@@ -295,12 +295,12 @@ gait-selftest: $(BUILD)/host/gait-opt
 # the walking scenario, then "scenarios"), and the paper's figures of the walking run.
 sim: host
 	build/host/cassie-run host_sim/scenarios/walking.scn $(filter-out host_sim/scenarios/walking.scn,$(wildcard host_sim/scenarios/*.scn)) --out $(BUILD)/sim
-	gnuplot -e "dir='$(BUILD)/sim/walking'" tools/plot_walking.gp
+	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking
 
 # The paper's Figs. 5-8 (PNG) from the walking scenario (docs/walking.md): build/sim/walking/fig*.png.
 figures: host
 	build/host/cassie-run host_sim/scenarios/walking.scn --out $(BUILD)/sim/walking
-	gnuplot -e "dir='$(BUILD)/sim/walking'" tools/plot_walking.gp
+	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking
 
 video: host
 	rm -rf $(BUILD)/video/frames

@@ -1,5 +1,5 @@
 # The paper's figures from the walking scenario's log (make figures; also run by make sim):
-#   gnuplot -e "dir='build/sim/walking'" tools/plot_walking.gp
+#   gnuplot -c tools/plot_walking.gp build/sim/walking   (the directory is the string ARG1, never code)
 #   fig5_grf.png           vertical leg forces (true), contact shaded, double support in its own colour
 #   fig6_com.png           p̄_com relative to the stance foot (x, z) and its x rate: simulation vs plan
 #   fig7_limit_cycles.png  right knee and hip pitch phase portraits over the stepping time
@@ -7,6 +7,7 @@
 #                          library plans none: rigid springs)
 # Paper Fig. 4 (full vs simple gait on the compliant simulation) is not drawn yet (docs/walking.md).
 # Columns by name (docs/simulation.md: walk_* are the controller's, stance frame).
+if (ARGC >= 1) dir = ARG1
 if (!exists("dir")) dir = "build/sim/walking"
 log = dir."/log.csv"
 set datafile separator comma

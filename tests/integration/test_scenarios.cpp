@@ -9,6 +9,7 @@
 #include "host_sim/log/sim_log.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/scenario/scenario_run.hpp"
+#include "tests/integration/closed_loop_run.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -22,14 +23,6 @@ host_sim::Scenario load(const char* name, double duration_s = 0.0) {
   return s;
 }
 
-host_sim::RunResult run_closed_loop(const host_sim::Scenario& s, std::string* log = nullptr) {
-  host_sim::RunOptions options;
-  options.log_text = log;
-  host_sim::RunResult result;
-  std::string error;
-  CHECK_TEXT(host_sim::run_scenario(s, options, &result, &error), error.c_str());
-  return result;
-}
 
 uint32_t faults(const host_sim::RunResult& r, fw::Fault f) { return r.supervisor.fault_count[static_cast<int>(f)]; }
 

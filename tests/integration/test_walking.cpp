@@ -12,6 +12,7 @@
 #include "firmware/firmware.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/scenario/scenario_run.hpp"
+#include "tests/integration/closed_loop_run.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -30,15 +31,6 @@ host_sim::Scenario standing(double duration_s) {
   s.seed = 1;
   s.hold_pelvis = false;
   return s;
-}
-
-host_sim::RunResult run_walking(const host_sim::Scenario& s, std::string* log = nullptr) {
-  host_sim::RunOptions options;
-  options.log_text = log;
-  host_sim::RunResult result;
-  std::string error;
-  CHECK_TEXT(host_sim::run_scenario(s, options, &result, &error), error.c_str());
-  return result;
 }
 
 // Columns of a log by name.
@@ -83,7 +75,7 @@ TEST_GROUP(Walking){};
 
 TEST(Walking, StandsUpFromTheInitialPoseWithoutAHold) {
   const double duration = kSanitized ? 2.0 : 10.0;
-  const host_sim::RunResult r = run_walking(standing(duration));
+  const host_sim::RunResult r = run_closed_loop(standing(duration));
   CHECK(r.supervisor.mode == fw::Mode::kRun);
   CHECK_FALSE(r.fell);
   // Standing height: the library's standing p̄_com height + 0.125 m, the springs loaded.
@@ -101,7 +93,7 @@ TEST(Walking, TorquesStayFiniteAndWithinTheDriveLimitsThroughStepsAndFalls) {
   s.duration_s = kSanitized ? 2.6 : 6.0;
   s.log_decimation = 1;
   std::string text;
-  run_walking(s, &text);
+  run_closed_loop(s, &text);
   const Log log = parse(text);
   CHECK(log.rows.size() > 1000);
   double worst_fraction = 0.0;
@@ -127,7 +119,7 @@ TEST(Walking, EStopWhileStandingCutsTorqueWithinOneTick) {
   e.value = -1.0;
   s.radio_events.push_back(e);
   std::string text;
-  const host_sim::RunResult r = run_walking(s, &text);
+  const host_sim::RunResult r = run_closed_loop(s, &text);
   CHECK(r.supervisor.mode == fw::Mode::kFaultStop);
   const Log log = parse(text);
   const int sa = log.column("radio_sa");
@@ -158,7 +150,7 @@ TEST(Walking, StandingSurvivesASidewaysPush) {
   p.force_W_N[1] = 35.0;
   p.duration_s = 0.2;
   s.pushes.push_back(p);
-  const host_sim::RunResult r = run_walking(s);
+  const host_sim::RunResult r = run_closed_loop(s);
   CHECK_FALSE(r.fell);
   CHECK(r.supervisor.mode == fw::Mode::kRun);
 }

@@ -206,6 +206,9 @@ double per_toe_gain(double v, double J_toe) {
   return v / J_toe;
 }
 
+constexpr int kSwingHeightOutput = 6;      // p̄_com − p_sw (z) of the SS outputs
+constexpr double kSwingOvershoot_m = 0.05;  // how far past its planned landing the sole descends
+
 // The Bézier desired outputs of the current domain and their time derivatives.
 void plan_outputs(const gaits::GaitLibraryEntry& g, Domain domain, double t_in_domain, double* yd, double* dyd,
                   double* phase) {
@@ -221,6 +224,15 @@ void plan_outputs(const gaits::GaitLibraryEntry& g, Domain domain, double t_in_d
       const double rate = gaits::bezier_d1(a, 0.0) / T;
       yd[i] = gaits::bezier_value(a, 0.0) + rate * t_in_domain;
       dyd[i] = rate;
+    } else if (ss && i == kSwingHeightOutput && s > 1.0 && T > 0.0) {
+      // Past the plan's end without a touchdown (the ground is lower, or the COM higher, than
+      // planned): the swing sole keeps descending at the plan's touchdown rate, up to
+      // kSwingOvershoot_m, so that the step ends on the ground and not on the timeout.
+      const double rate = gaits::bezier_d1(a, 1.0) / T;
+      const double descent = rate > 0.0 ? rate : 0.0;
+      const double extra = descent * (t_in_domain - T);
+      yd[i] = gaits::bezier_value(a, 1.0) + (extra < kSwingOvershoot_m ? extra : kSwingOvershoot_m);
+      dyd[i] = extra < kSwingOvershoot_m ? descent : 0.0;
     } else {
       yd[i] = gaits::bezier_value(a, s);
       dyd[i] = (s >= 0.0 && s <= 1.0 && T > 0.0) ? gaits::bezier_d1(a, s) / T : 0.0;
@@ -348,7 +360,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     state.stop_requested = false;
     state.v_sum[0] = state.v_sum[1] = 0.0;
     state.v_count = 0;
-    state.have_prev = false;
+    state.num_step_velocities = 0;
     select_gait(config, state);
     // Launch: the first step's DS is held at its start for launch_s while the motion transition
     // shifts the weight from the standing pose onto the first stance leg and builds up the plan's
@@ -386,16 +398,22 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       // deflection read as contact with the foot 24 cm behind and in the air).
       const double swing_above_m = (m.y_ss[2] - m.deflection_foot[0](2)) - m.y_ss[6];
       const bool near_ground = swing_above_m < config.touchdown_max_height_m;
-      const bool touchdown = in.contact[swing_leg] && s >= config.contact_min_phase && near_ground;
+      // Past the plan's end, a sole at the stance sole's level has landed even if the classifier
+      // has not yet seen 75 N: the swing leg's task-space stiffness (~10³ N/m) presses a landed foot
+      // only lightly (measured: 12–70 N for 60 ms after the simulator's first contact).
+      const bool landed = s >= 1.0 && swing_above_m < config.touchdown_level_m;
+      const bool touchdown = ((in.contact[swing_leg] && near_ground) || landed) && s >= config.contact_min_phase;
       const bool timeout = s >= config.ss_timeout_phase;
       if (touchdown || timeout) {
         if (timeout && !touchdown) ++state.ss_timeouts;
         ++state.steps;
         // Regulator bookkeeping: this step's average velocity becomes v̄_{k−1}.
         if (state.v_count > 0) {
-          state.v_prev[0] = state.v_sum[0] / state.v_count;
-          state.v_prev[1] = state.v_sum[1] / state.v_count;
-          state.have_prev = true;
+          state.num_step_velocities = state.num_step_velocities < 2 ? state.num_step_velocities + 1 : 2;
+          for (int k = 0; k < 2; ++k) {
+            state.v_prev2[k] = state.v_prev[k];
+            state.v_prev[k] = state.v_sum[k] / state.v_count;
+          }
         }
         state.v_sum[0] = state.v_sum[1] = 0.0;
         state.v_count = 0;
@@ -464,11 +482,15 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       ++state.v_count;
     }
     double dp[2] = {0.0, 0.0};
-    if (ss && state.v_count > 0) {
+    // v̄_k is the last completed step's average velocity (DS + SS, touchdown to touchdown), v̄_{k−1}
+    // the one before: the paper's step-to-step regulator. Over a whole step of a periodic orbit the
+    // pelvis returns to the same place relative to its stance foot, so v̄ is the step's true speed;
+    // a running mean over the current step is biased by where in the sway it is.
+    if (ss && state.num_step_velocities > 0) {
       const double vref[2] = {state.vx_cmd, state.vy_cmd};
       for (int k = 0; k < 2; ++k) {
-        const double vk = state.v_sum[k] / state.v_count;
-        const double vprev = state.have_prev ? state.v_prev[k] : vk;
+        const double vk = state.v_prev[k];
+        const double vprev = state.num_step_velocities > 1 ? state.v_prev2[k] : vk;
         dp[k] = config.reg_kp[k] * (vk - vref[k]) + config.reg_kd[k] * (vk - vprev);
       }
     }
@@ -481,8 +503,16 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       plan_outputs(g, state.domain, state.t_s - state.t_domain_s, yp, dyp, &ph);
       const double Tc = std::sqrt(yp[2] > 0.1 ? yp[2] / config.gravity_mps2 : 0.08);
       const double a = config.capture_filter_s > config.tick_s ? config.tick_s / config.capture_filter_s : 1.0;
+      // The rate: the estimator's pelvis velocity (stance frame) when it is valid — with the stance
+      // foot fixed it is d(p̄_com − p_st)/dt up to the pelvis rotation — rather than the kinematic
+      // output rate, which carries every joint-velocity spike of the touchdown.
+      double rate[2] = {dy[0], dy[1]};
+      if (config.capture_use_estimate && in.estimate_valid && finite(in.v_H_m_s[0]) && finite(in.v_H_m_s[1])) {
+        rate[0] = in.v_H_m_s[0];
+        rate[1] = state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1];
+      }
       for (int k = 0; k < 2; ++k) {
-        const double raw = config.capture_gain[k] * ((y[k] - yp[k]) + Tc * (dy[k] - dyp[k]));
+        const double raw = config.capture_gain[k] * ((y[k] - yp[k]) + Tc * (rate[k] - dyp[k]));
         state.capture_view[k] += a * (clamp(raw, -config.reg_clamp_m[k], config.reg_clamp_m[k]) - state.capture_view[k]);
         dp_view[k] += state.capture_view[k];
       }
@@ -492,16 +522,23 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     dp[1] = state.stance == 1 ? -dp_view[1] : dp_view[1];
     state.last_dp[0] = dp[0];
     state.last_dp[1] = dp[1];
-    gaits::GaitLibraryEntry shifted = g;
+    const double t_plan = state.t_s - state.t_domain_s - state.launch_s;
+    plan_outputs(g, state.domain, t_plan, y_des, dy_des, &phase);
+    if (phase < 0.0) phase = 0.0;
     if (ss) {
+      // Δp moves the swing foot's target progressively over the swing (smooth step over
+      // [0, placement_blend_phase]) rather than on the last two Bézier coefficients alone, whose
+      // Bernstein weights reach one half only at s ≈ 0.85: a correction of 10–30 cm then has to be
+      // made in the last 60 ms, faster than the swing leg tracks (measured: 7–9 cm short at touchdown).
+      const double T = g.ss_duration_s > 0.0 ? g.ss_duration_s : 1.0;
+      const double sb = config.placement_blend_phase > 0.0 ? config.placement_blend_phase : 1.0;
+      double b, db;
+      smoothstep(phase / sb, &b, &db);
       for (int k = 0; k < 2; ++k) {
-        shifted.alpha_ss[4 + k][gaits::kBezierCoefficients - 2] -= dp_view[k];
-        shifted.alpha_ss[4 + k][gaits::kBezierCoefficients - 1] -= dp_view[k];
+        y_des[4 + k] -= b * dp_view[k];
+        dy_des[4 + k] -= db / (sb * T) * dp_view[k];
       }
     }
-    const double t_plan = state.t_s - state.t_domain_s - state.launch_s;
-    plan_outputs(shifted, state.domain, t_plan, y_des, dy_des, &phase);
-    if (phase < 0.0) phase = 0.0;
     double h0, h1, dh0, dh1;
     hermite_fade(state.t_s - state.t_transition_s, state.launch_s > 0.0 ? state.launch_s : config.transition_s, &h0,
                  &h1, &dh0, &dh1);
@@ -564,7 +601,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
                            v_z) - dtheta.cross(m.r_foot[0]);
     t << dpos(0), dpos(1), dpos(2), -v_task[3];
     if (!solve_leg(m.J, 0, t, u)) ++state.singular_legs;
-    put(0, u, ground_toe(0, 1.0));
+    put(0, u, ground_toe(0, config.ss_ankle_share));
     t << v_task[4], v_task[5], v_task[6], -v_task[7];
     if (!solve_leg(m.J, 1, t, u)) ++state.singular_legs;
     // The swing foot's pitch output by its own motor alone (the foot's reflected inertia is a tenth

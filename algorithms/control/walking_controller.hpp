@@ -79,15 +79,23 @@ struct WalkingConfig {
   double kd_ds[gaits::kDsOutputs] = {10, 40, 25, 4, 20, 10};
   double kp_ss[gaits::kSsOutputs] = {400, 400, 600, 200, 500, 500, 500, 200, 25};
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 8, 8, 8, 4, 2};
-  double kp_ss_roll_pitch[2] = {600, 1000};   // SS pelvis roll and pitch through the stance leg
-  double kd_ss_roll_pitch[2] = {10, 10};
+  double kp_ss_roll_pitch[2] = {1500, 2000};   // SS pelvis roll and pitch through the stance leg
+  double kd_ss_roll_pitch[2] = {30, 30};
   double ss_stance_spring_compensation = 1.0;  // 1: stance leg length on the measured (deflected) leg
-  double ss_stance_xy_fraction[2] = {0.0, 1.0};        // share of p̄_com − p_st (x, y) the stance leg takes
+  // Share of p̄_com − p_st (x, y) the stance leg takes. Zero: with a line foot the stance leg cannot move
+  // p̄_com sideways without rolling the pelvis, and a lateral PD on it fought the pendulum's own
+  // return towards the next stance foot (measured: 5–7 steps, drifting sideways, at 1.0).
+  double ss_stance_xy_fraction[2] = {0.0, 0.0};
   double kp_sole = 200.0, kd_sole = 2.0;  // foot-on-ground flat PD (sole pitch) [N·m per unit]
   // Ankle moment per metre (and m/s) of p̄_com x error, whole robot [N·m/m], shared by the legs in
   // proportion to their weight: above M g h (≈ 260 N·m/rad at h ≈ 0.8 m, i.e. M g per metre) for
   // the inverted pendulum on the ankles to be stable, and damped near critically.
   double kp_ankle = 600.0, kd_ankle = 60.0;
+  // Share of the ankle moment (kp_ankle) the stance foot applies in SS. Zero: foot placement is what
+  // regulates p̄_com fore and aft in SS; an ankle pulling p̄_com back to the plan's x cancelled most of
+  // the deceleration a deliberately placed foot gives (measured: a steady 0.2–0.3 m/s backward drift
+  // in place at 1.0). The sole-flat PD stays.
+  double ss_ankle_share = 0.0;
   double ds_leg_x_fraction = 0.0;        // share of the fore-aft task the DS legs take (rest: ankles)
   // The ankle moment a line foot can take before it rolls onto its heel or toe: this lever arm
   // times the leg's share of the weight (the sole's half length is 0.08 m; parameter table).
@@ -100,13 +108,16 @@ struct WalkingConfig {
   double transition_s = 0.12;             // motion transition: offsets vanish over this time
   double contact_min_phase = 0.85;        // SS ends on swing contact only after this phase
   double touchdown_max_height_m = 0.06;   // swing foot above the stance foot's level: no touchdown
-  double ss_timeout_phase = 1.15;         // ... or at this phase without contact (fallback)
+  double touchdown_level_m = 0.01;       // ... or past phase 1 with the swing sole this near its level
+  double ss_timeout_phase = 1.3;          // ... or at this phase without contact (fallback)
   // Raibert regulator (control-estimation facts, hardware values), heading frame.
-  double reg_kp[2] = {0.03, 0.045};
-  double reg_kd[2] = {0.17, 0.225};
+  double reg_kp[2] = {0.2, 0.3};
+  double reg_kd[2] = {0.0, 0.0};
   double reg_clamp_m[2] = {0.25, 0.30};
-  double capture_filter_s = 0.03;           // low-pass of the capture offset (rates are noisy)
-  double capture_gain[2] = {1.0, 1.0};      // in-step capture offset (see walking_controller.cpp)
+  double placement_blend_phase = 0.7;       // Δp reaches the swing target in full by this phase
+  double capture_filter_s = 0.01;
+  bool capture_use_estimate = true;           // capture rate: the estimator's velocity (else the output rate)           // low-pass of the capture offset (rates are noisy)
+  double capture_gain[2] = {0.6, 1.2};      // in-step capture offset (see walking_controller.cpp)
   double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick
   double command_rate_mps2 = 0.3;
   double damping_Nms_rad[kMotorsPerLeg] = {1.0, 1.0, 1.0, 1.0, 1.0};  // compensation (parameter table)
@@ -172,8 +183,9 @@ struct WalkingState {
   double vx_cmd = 0.0, vy_cmd = 0.0; // rate-limited command
   double v_sum[2] = {0.0, 0.0};      // regulator: velocity summed over the step
   int v_count = 0;
-  double v_prev[2] = {0.0, 0.0};
-  bool have_prev = false;
+  double v_prev[2] = {0.0, 0.0};     // average velocity of the last completed step (v̄_k)
+  double v_prev2[2] = {0.0, 0.0};    // ... of the step before (v̄_{k−1})
+  int num_step_velocities = 0;       // how many of those two are set
   double last_dp[2] = {0.0, 0.0};
   double capture_view[2] = {0.0, 0.0};   // filtered capture offset, stance frame
   uint32_t steps = 0;

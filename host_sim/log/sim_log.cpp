@@ -125,6 +125,8 @@ void visit_columns(const LogSample& s, Emit&& emit) {
   emit("walk_domain", "-", "0 double support, 1 single support", s.walk_domain);
   emit("walk_stance", "-", "stance leg: 0 left, 1 right", s.walk_stance);
   emit("walk_phase", "-", "phase s of the domain (stand: settle fraction)", s.walk_phase);
+  emit("walk_com_height_m", "m", "p̄_com − p_st (z) on the measured (deflected) stance leg", s.walk_com_height_m);
+  emit("walk_com_height_plan_m", "m", "its desired value (plan + transition)", s.walk_com_height_plan_m);
   for (int i = 0; i < 9; ++i) {
     const bool used = i < s.walk_outputs;
     const std::string k = std::to_string(i);

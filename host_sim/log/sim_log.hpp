@@ -52,6 +52,7 @@ struct LogSample {
   // (right stance mirrored; unused outputs NaN).
   int walk_mode = 0, walk_domain = 0, walk_stance = 0, walk_outputs = 0;
   double walk_phase = 0.0;
+  double walk_com_height_m = 0.0, walk_com_height_plan_m = 0.0;  // p̄_com − p_st (z), deflected leg / plan
   double walk_y[9] = {}, walk_y_desired[9] = {}, walk_dy[9] = {}, walk_dy_desired[9] = {};
 };
 

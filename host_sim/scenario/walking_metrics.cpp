@@ -13,6 +13,8 @@ void fill_walking_sample(LogSample* sample) {
   sample->walk_stance = w.stance;
   sample->walk_phase = w.phase;
   sample->walk_outputs = w.num_outputs;
+  sample->walk_com_height_m = w.com_height_m;
+  sample->walk_com_height_plan_m = w.com_height_plan_m;
   for (int i = 0; i < 9; ++i) {
     sample->walk_y[i] = w.y[i];
     sample->walk_y_desired[i] = w.y_desired[i];

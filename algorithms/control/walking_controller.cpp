@@ -206,6 +206,7 @@ double per_toe_gain(double v, double J_toe) {
   return v / J_toe;
 }
 
+constexpr int kLateralComOutput = 1;       // p̄_com − p_st (y), both domains
 constexpr int kSwingHeightOutput = 6;      // p̄_com − p_sw (z) of the SS outputs
 constexpr double kSwingOvershoot_m = 0.05;  // how far past its planned landing the sole descends
 
@@ -220,8 +221,10 @@ void plan_outputs(const gaits::GaitLibraryEntry& g, Domain domain, double t_in_d
   for (int i = 0; i < n; ++i) {
     const double* a = ss ? g.alpha_ss[i] : g.alpha_ds[i];
     if (s < 0.0 && T > 0.0) {
-      // Before the domain's start (the launch): the start extrapolated at its initial rate.
-      const double rate = gaits::bezier_d1(a, 0.0) / T;
+      // Before the domain's start (the launch): the lateral sway extrapolated at its initial rate,
+      // the other outputs held at their start (a full-model DS rises at ~0.6 m/s: extrapolated
+      // over the launch, its height target dipped 8 cm and the first step was a hop).
+      const double rate = i == kLateralComOutput ? gaits::bezier_d1(a, 0.0) / T : 0.0;
       yd[i] = gaits::bezier_value(a, 0.0) + rate * t_in_domain;
       dyd[i] = rate;
     } else if (ss && i == kSwingHeightOutput && s > 1.0 && T > 0.0) {
@@ -592,7 +595,10 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     const Vec3 dtheta(-v_roll, -v_pitch, v_task[3]);
     // Stance leg length on the deflected leg: the motors make up the springs' compression, which
     // the simple model's plan does not have (the paper's Fig. 4 pelvis drop).
-    const double z_defl = y[2] - m.deflection_foot[0](2) * config.ss_stance_spring_compensation;
+    // A full-model plan already has the springs' deflection in its undeflected-leg outputs: its leg
+    // length is tracked as planned (the paper's point); only a rigid plan needs the compensation.
+    const bool rigid_plan = config.library != nullptr && config.library->model == gaits::GaitModel::kSimple;
+    const double z_defl = y[2] - (rigid_plan ? m.deflection_foot[0](2) * config.ss_stance_spring_compensation : 0.0);
     // Only the deflection's value, never its rate, is fed back: damping through the springs from
     // motor torques 3 ms late is non-collocated and oscillated at ~25 Hz (measured).
     const double dz_defl = dy[2];

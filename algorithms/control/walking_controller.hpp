@@ -81,7 +81,7 @@ struct WalkingConfig {
   double kd_ss[gaits::kSsOutputs] = {8, 8, 10, 4, 8, 8, 8, 4, 2};
   double kp_ss_roll_pitch[2] = {1500, 2000};   // SS pelvis roll and pitch through the stance leg
   double kd_ss_roll_pitch[2] = {30, 30};
-  double ss_stance_spring_compensation = 1.0;  // 1: stance leg length on the measured (deflected) leg
+  double ss_stance_spring_compensation = 1.0;  // 1: stance leg length on the measured (deflected) leg (rigid plans)
   // Share of p̄_com − p_st (x, y) the stance leg takes. Zero: with a line foot the stance leg cannot move
   // p̄_com sideways without rolling the pelvis, and a lateral PD on it fought the pendulum's own
   // return towards the next stance foot (measured: 5–7 steps, drifting sideways, at 1.0).

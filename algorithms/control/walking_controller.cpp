@@ -614,7 +614,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     // of the hip's: the full 5 × 5 inverse would put the hip's gains on it through the coupling).
     put(1, u, -per_toe_gain(v_task[8], m.J.J_pitch[1](0, 4)));
     weight[0] = 1.0;
-    weight[1] = 0.0;
+    weight[1] = -config.swing_gravity_fraction;  // upward on the swing foot: the leg's own weight
   } else {
     // Stance blending s_st + s_other = 1 from where the centre of mass is between the feet (its
     // projection on the foot-to-foot line): the weight follows the body, so gravity compensation
@@ -647,7 +647,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   double u_robot[kNumMotors];
   unmirror_torques(u_view, state.stance, u_robot);
   out.stance_weight[state.stance] = weight[0];
-  out.stance_weight[1 - state.stance] = weight[1];
+  out.stance_weight[1 - state.stance] = weight[1] > 0.0 ? weight[1] : 0.0;  // s_i (not the swing leg's own weight)
 
   // Start-up torque ramp, damping compensation, limits, finiteness.
   const double ramp = config.torque_ramp_s > 0.0 ? clamp((state.t_s - 0.0) / config.torque_ramp_s, 0.0, 1.0) : 1.0;

@@ -96,6 +96,11 @@ struct WalkingConfig {
   // the deceleration a deliberately placed foot gives (measured: a steady 0.2–0.3 m/s backward drift
   // in place at 1.0). The sole-flat PD stays.
   double ss_ankle_share = 0.0;
+  // The swing leg's own weight, held as an upward force of this fraction of M g at its foot
+  // through J̄ᵀ (≈ 3.3 kg: the leg's ~10 kg sits mostly near the hip). Without it the swing foot
+  // sagged behind its plan; measured, 8 seeds × 12 s in place: full-model gait 6 of 8 step
+  // throughout at 0.1 (0 of 8 at 0), simple-model gait 6 of 8 (5 of 8).
+  double swing_gravity_fraction = 0.1;
   double ds_leg_x_fraction = 0.0;        // share of the fore-aft task the DS legs take (rest: ankles)
   // The ankle moment a line foot can take before it rolls onto its heel or toe: this lever arm
   // times the leg's share of the weight (the sole's half length is 0.08 m; parameter table).
@@ -105,7 +110,7 @@ struct WalkingConfig {
   bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level
   double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
   double launch_s = 0.8;                  // first step from standing: weight shift (see .cpp)
-  double transition_s = 0.12;             // motion transition: offsets vanish over this time
+  double transition_s = 0.25;             // motion transition: offsets vanish over this time
   double contact_min_phase = 0.85;        // SS ends on swing contact only after this phase
   double touchdown_max_height_m = 0.06;   // swing foot above the stance foot's level: no touchdown
   double touchdown_level_m = 0.01;       // ... or past phase 1 with the swing sole this near its level

@@ -154,3 +154,70 @@ TEST(Walking, StandingSurvivesASidewaysPush) {
   CHECK_FALSE(r.fell);
   CHECK(r.supervisor.mode == fw::Mode::kRun);
 }
+
+namespace {
+
+// Stand 2 s, then SB to "step" (radio channel 9 = +1), optionally a forward stick (channel 0).
+host_sim::Scenario stepping(double duration_s, double forward_stick, double forward_at_s) {
+  host_sim::Scenario s = standing(duration_s);
+  s.name = "walking_test_step";
+  s.imu_noise = true;
+  host_sim::RadioEvent e{};
+  e.time_s = 0.0;
+  e.channel = 9;
+  e.value = 0.0;
+  s.radio_events.push_back(e);
+  e.time_s = 2.0;
+  e.value = 1.0;
+  s.radio_events.push_back(e);
+  if (forward_stick != 0.0) {
+    e.time_s = forward_at_s;
+    e.channel = 0;
+    e.value = forward_stick;
+    s.radio_events.push_back(e);
+  }
+  return s;
+}
+
+// Pelvis x, y (truth) at the first logged row at or after t.
+bool pelvis_xy_at(const Log& log, double t, double* x, double* y) {
+  const int ct = log.column("time_s"), cx = log.column("pelvis_p_WB_x_m"), cy = log.column("pelvis_p_WB_y_m");
+  if (ct < 0 || cx < 0 || cy < 0) return false;
+  for (const std::vector<double>& row : log.rows) {
+    if (row[ct] >= t) {
+      *x = row[cx];
+      *y = row[cy];
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Walking, StepsInPlaceForTenSecondsWithoutAFall) {
+  // Seed 1 of the step-in-place statistics in docs/walking.md (of seeds 1–8, 6 step the whole 12 s
+  // and two fall, at 8.4 and 13.2 s): the gait is not yet robust, this test keeps it from getting worse.
+  const host_sim::RunResult r = run_closed_loop(stepping(kSanitized ? 3.5 : 12.0, 0.0, 0.0));
+  CHECK_FALSE(r.fell);
+  CHECK(r.supervisor.mode == fw::Mode::kRun);
+  CHECK(r.walking.steps >= (kSanitized ? 2u : 20u));  // 0.43 s per step
+  UNSIGNED_LONGS_EQUAL(0, r.output.commands_rejected);
+}
+
+TEST(Walking, ForwardCommandWalksForward) {
+  // Half stick (0.3 m/s with vx_max 0.6) from 4 s; the average over 6–11 s is the 0.2–0.4 m/s
+  // on this seed (0.24). Across seeds 1–8 it is 0.06–0.24 and two of eight fall (docs/walking.md).
+  if (kSanitized) return;  // 12 s of simulation: the plain build only
+  host_sim::Scenario s = stepping(11.5, 0.5, 4.0);
+  s.log_decimation = 20;
+  std::string text;
+  const host_sim::RunResult r = run_closed_loop(s, &text);
+  CHECK_FALSE(r.fell);
+  const Log log = parse(text);
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  CHECK(pelvis_xy_at(log, 6.0, &x0, &y0));
+  CHECK(pelvis_xy_at(log, 11.0, &x1, &y1));
+  const double vx = (x1 - x0) / 5.0;
+  CHECK_TEXT(vx > 0.2 && vx < 0.4, ("average forward speed " + std::to_string(vx) + " m/s").c_str());
+}

@@ -3,8 +3,8 @@
 // virtual-constraint tracking controller
 //     u = −Y(q)⁻¹ (K_p y + K_d ẏ) + Σ_{i∈{L,R}} s_i J̄_{i,m}ᵀ M g,     s_L + s_R = 1,
 // on the baked gaits' outputs (algorithms/control/gait_outputs.hpp), with the step-to-step
-// foot-placement regulator Δp_nsf = K̃_p (v̄_k − v_ref) + K̃_d (v̄_k − v̄_{k−1}) on the swing outputs'
-// last Bézier coefficients, gait selection from the library by the commanded velocity, and a
+// foot-placement regulator Δp_nsf = K̃_p (v̄_k − v_ref) + K̃_d (v̄_k − v̄_{k−1}) (plus an in-step capture
+// offset) moving the swing foot's target over the swing, gait selection from the library by the commanded velocity, and a
 // motion transition that keeps the desired outputs and their rates continuous across every switch.
 //
 // Sub-modes (inside the supervisor's RUN; the caller resets the controller whenever RUN is left):
@@ -26,10 +26,11 @@
 //                 p̄_com − p_sw and θ_hy,sw, since ∂(p̄_com − p_sw)/∂θ = −∂p_sw/∂θ — and the foot motor
 //                 −v_pitch / (∂d_z/∂θ_foot) for the sole pitch (its reflected inertia is a tenth of
 //                 the hip's: the coupled 5 × 5 inverse put the hip's gains on it and oscillated).
-//   SS stance leg: stance hip yaw and leg length (on the measured, deflected leg), and the pelvis roll
-//                 and pitch, which are not among the 9 outputs, held through the stance hip at the
-//                 gait's DS-end values (a rigid pelvis correction, as in DS); fore-aft p̄_com − p_st is
-//                 the stance ankle's, lateral the stance hip's and the foot placement's.
+//   SS stance leg: stance hip yaw and leg length (on the measured, deflected leg for a rigid plan),
+//                 and the pelvis roll and pitch, which are not among the 9 outputs, held through the
+//                 stance hip at the gait's DS-end values (a rigid pelvis correction, as in DS);
+//                 p̄_com − p_st (x, y) is left to foot placement alone (a line foot cannot push p̄_com
+//                 sideways, and an ankle pulling it back to the plan cancels the placement: docs/walking.md).
 //   DS (6 outputs, 10 motors): with both feet on the ground the pelvis pose is what the 6 outputs
 //                 fix. The task vector is read as a small pelvis correction — translation δp = −v_com,
 //                 rotation δθ = (−v_roll, −v_pitch, +v_hy) about p̄_com — and each leg is given the

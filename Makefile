@@ -83,7 +83,15 @@ VARIANT_LDFLAGS_asan := -fsanitize=address,undefined
 find_cpp = $(sort $(shell find $(1) -name '*.cpp' 2>/dev/null))
 
 ALG_SRCS  := $(call find_cpp,algorithms)
-GAIT_SRCS := $(sort $(wildcard gaits/*.cpp))
+# GAIT_LIBRARY=full|simple: which model's gait library the firmware's kGaitLibrary is (both tables
+# are built; gaits/gait_library_select_$(GAIT_LIBRARY).cpp picks one; README). simple until the
+# full model's library covers more than standing still (docs/gaits.md).
+GAIT_LIBRARY ?= simple
+ifeq ($(filter full simple,$(GAIT_LIBRARY)),)
+$(error GAIT_LIBRARY must be full or simple, not '$(GAIT_LIBRARY)')
+endif
+GAIT_SRCS := $(sort $(filter-out gaits/gait_library_select_%.cpp,$(wildcard gaits/*.cpp)) \
+                    gaits/gait_library_select_$(GAIT_LIBRARY).cpp)
 FW_SRCS   := $(filter-out firmware/main.cpp,$(call find_cpp,firmware))
 # hal/<dir>/ that are firmware-grade libraries linked into every build (e.g. the UDP codec).
 HAL_BACKENDS    := target replay host posix udp
@@ -279,7 +287,7 @@ bench-gaits: $(BUILD)/host/gait-bench
 	@mkdir -p $(BUILD)/bench
 	$(BUILD)/host/gait-bench --out $(BUILD)/bench/gaits.txt
 
-# Regenerates the baked gaits (gaits/gait_table_*.cpp, gaits/gait_library_table.cpp) with the
+# Regenerates the baked gaits (gaits/gait_table_*.cpp, gaits/gait_library_{full,simple}_table.cpp) with the
 # optimizer and checks them; a normal build uses the checked-in tables and needs no IPOPT.
 gaits: $(BUILD)/host/gait-opt $(BUILD)/host/gait-library $(BUILD)/host/gait-check
 	tools/make_gaits.sh

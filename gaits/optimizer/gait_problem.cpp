@@ -54,7 +54,11 @@ std::string GaitSettings::hash() const {
   }
   if (vy_mps != 0.0) {  // appended so the one-step (v_y = 0) hashes stay valid
     const size_t used = std::strlen(buf);
-    std::snprintf(buf + used, sizeof buf - used, " vy %.17g", vy_mps);
+    std::snprintf(buf + used, sizeof buf - used, " vy %.17g lateral placement", vy_mps);
+  }
+  if (impact_friction) {  // appended so older hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " impact friction");
   }
   unsigned long long h = 1469598103934665603ull;
   for (const char* p = buf; *p != '\0'; ++p) {

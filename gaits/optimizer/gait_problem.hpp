@@ -47,6 +47,7 @@
 
 #include "gaits/gait_tables.hpp"
 #include "gaits/optimizer/gait_model.hpp"
+#include "gaits/optimizer/ipopt_solver.hpp"
 #include "gaits/optimizer/nlp_blocks.hpp"
 
 namespace gaits::opt {
@@ -120,6 +121,10 @@ struct GaitSettings {
   // iterations instead of ~25 and costs ×1.4–2.3 (v_x 0: 20.54 against 14.26; 0.6: 65.3 against
   // 28.2). So the library stops below v_x 0.4 (docs/gaits.md).
   double output_tube_landing_scale = 1.0;
+  // The impact impulse of each sole inside the contact's friction pyramid, ZMP and torsion bounds
+  // (as an impulsive contact force must be). Issue 19: the simple library's v_x 0.4 and 0.6
+  // entries failed the checker on the stance sole's torsion at touchdown.
+  bool impact_friction = false;
   double torque_weight = 1e-4;       // gait-design-facts: 1e-4 weighted torque²
   // Weight of the pelvis angular rates (roll, pitch, yaw rates²) in the objective, next to the
   // paper's 1 on ṗ_b² (0: the paper's objective). Nothing in the paper's objective resists pelvis
@@ -197,6 +202,9 @@ struct StepVars {
   std::vector<NodeVars> ds_nodes, ss_nodes;
   int alpha_ds = 0, alpha_ss = 0, t_ds = 0, t_ss = 0, impulse = 0;
   int first_var = 0, num_vars = 0;
+  // Its rows: [first_row, first_row + num_rows) every row of the step but its closure, then the
+  // closure into the next step (impact and relabelling) [close_first_row, + close_num_rows).
+  int first_row = 0, num_rows = 0, close_first_row = 0, close_num_rows = 0;
   double vy_mps = 0.0;  // this step's own lateral command (step B of a pair: −GaitSettings::vy_mps)
 };
 
@@ -212,8 +220,14 @@ struct GaitSolution {
   // zero for the swing foot), centre of mass p_com (3), spring deflections (4: shin L, heel L, shin R, heel R).
   std::vector<double> x, xd, u, grf, com, springs;
   std::vector<double> impact_impulse;  // 12 (DS rows)
+  double step_width_m = 0.0;           // left − right sole y at the DS start (the step width row)
   GaitSettings settings;               // what it was solved with
   std::vector<double> z;               // the raw NLP vector (warm starts)
+  // IPOPT's final multipliers of this step (StepVars): of its variables' lower and upper bounds, of
+  // its rows and of its closure's rows. They warm the dual point of a solve whose steps have the same
+  // layout (GaitProblem::warm_start_multipliers): any speed of the same model and grid, one-step or
+  // pair.
+  std::vector<double> bound_lo_mult, bound_hi_mult, row_mult, close_row_mult;
   double cost = 0;
   std::string status;
   std::string hessian;  // the step's Hessian model (hessian_model_name)
@@ -248,6 +262,12 @@ class GaitProblem {
   // Sets step `step`'s initial guess from a previous solution (of this model and grid, or of the
   // simple model on the same grid when this is the full model).
   void warm_start(const GaitSolution& s, int step = 0);
+  // The dual point of a warm start: every step's multipliers from warm[step] (the pair's gauge row
+  // 0). False, and `out` untouched, unless every step has a source of its own layout with
+  // multipliers (a solution of this model and grid, at any speed).
+  bool warm_start_multipliers(const std::vector<const GaitSolution*>& warm, SolveResult& out) const;
+  // Copies step `step`'s multipliers out of a whole solve's (r) into `out`.
+  void extract_multipliers(const SolveResult& r, GaitSolution& out, int step) const;
 
  private:
   void build();

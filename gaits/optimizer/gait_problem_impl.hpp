@@ -324,6 +324,7 @@ void GaitProblem<kKind>::build() {
   // variables first, so that a step's variables are one contiguous block (StepVars).
   auto build_step = [&](StepVars& S) {
     S.first_var = n.num_vars;
+    S.first_row = n.num_rows;
     for (int k = 0; k <= st.ds_intervals; ++k) {
       NodeVars v = add_node(nc_ds);
       n.x_lo[v.lambda + 2] = n.x_lo[v.lambda + 7] = 0.0;
@@ -436,8 +437,18 @@ void GaitProblem<kKind>::build() {
       }
       if (k == 0) {
         const int r = n.add_rows(DoubleSupportStartFunctor<kKind>::kM, 0.0, 0.0, "ds start");
+        // Lateral foot placement (the two-step orbit): the opening step (its lateral command v_y > 0
+        // points from the trailing to the leading foot) lands its foot the lateral step offset
+        // D = v_y (T_A + T_B) wider than the closing step, w_A = w_B + D (periodicity implies it: each
+        // foot moves D per pair). With one band [lo, hi] on both widths, D ≤ hi − lo = 0.12 m, i.e.
+        // |v_y| ≤ 0.14 m/s: at v_y 0.2 both widths sat on their bounds (0.30, 0.18; `gait-opt
+        // --model simple --vy 0.2`) and the pelvis swayed instead. So the closing step keeps the
+        // band, and the opening step's upper bound moves out by the largest offset the durations
+        // allow, 2 v_y (T_ss + T_ds,hi); its own rows are then never active (a second active band
+        // would be the closing one's, shifted: a dependent row).
         n.g_lo[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_lo_m;
-        n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] = st.step_width_hi_m;
+        n.g_hi[r + DoubleSupportStartFunctor<kKind>::kM - 1] =
+            st.step_width_hi_m + 2.0 * std::max(0.0, S.vy_mps) * (st.ss_duration_s + st.ds_duration_hi_s);
         n.add_block(ad(DoubleSupportStartFunctor<kKind>{&gm_}, cat({range(v.x, nv), range(v.xd, nv)}),
                        range(r, DoubleSupportStartFunctor<kKind>::kM), 2 * nv));
       }
@@ -496,15 +507,26 @@ void GaitProblem<kKind>::build() {
       node_links(S.ss_nodes, k, st.ss_intervals, OutputStartFunctor<kKind, true>{&gm_}, kSsOutputs, S.alpha_ss, S.t_ss, "ss",
                  k_label);
     }
+    if (st.impact_friction) {
+      // The impact impulse (per sole: x, y, z, pitch, yaw, in the SS frame: left the stance sole,
+      // right the landing one) inside the same friction pyramid, ZMP and torsion bounds as a contact
+      // force (GaitSettings::impact_friction).
+      NodeVars impulse{};
+      impulse.lambda = S.impulse;
+      friction(impulse, 0, st.friction_mu, "impact left");
+      friction(impulse, 5, st.friction_mu, "impact right");
+    }
+    S.num_rows = n.num_rows - S.first_row;
   };
   // The closure of step e into step b (b = e for the one-step orbit): the impact of e's right sole,
   // then the relabelling with e's frame advance, x_b0 = P (x_e,end − [v_x T_e, v_y,e T_e, 0 …]):
   // base x advances v_x T_e (the gauge x_b0 = 0 stays), base y advances e's own lateral command
   // (P negates it: b0_y = −e_end,y + v_y,e T_e); v_x = v_y = 0 steps in place.
-  auto close_step = [&](const StepVars& E, const StepVars& B, const std::string& label) {
+  auto close_step = [&](StepVars& E, const StepVars& B, const std::string& label) {
     const NodeVars& e = E.ss_nodes.back();
     const NodeVars& b = B.ds_nodes.front();
     const int r = n.add_rows(nv, 0.0, 0.0, "impact" + label, 1.0 / kImpulseScale);
+    E.close_first_row = r;
     n.add_block(ad(ImpactFunctor<kKind>{&gm_, Relabel<kKind>()},
                    cat({range(e.x, nv), range(e.xd, nv), range(b.xd, nv), range(E.impulse, nc_ds)}), range(r, nv),
                    nv));
@@ -532,6 +554,7 @@ void GaitProblem<kKind>::build() {
     a[static_cast<size_t>(cols + 2 * nv + 1)] = -E.vy_mps;
     n.add_block(std::make_unique<LinearBlock>(cat({range(b.x, nv), range(e.x, nv), {E.t_ds, E.t_ss}}),
                                               range(rr, n_rows), std::move(a)));
+    E.close_num_rows = n.num_rows - E.close_first_row;
   };
 
   steps.assign(st.vy_mps != 0.0 ? 2 : 1, StepVars{});
@@ -608,6 +631,13 @@ void GaitProblem<kKind>::extract(const std::vector<double>& z, GaitSolution& out
   };
   for (const NodeVars& v : S.ds_nodes) node(v, true);
   for (const NodeVars& v : S.ss_nodes) node(v, false);
+  {
+    double f[DoubleSupportStartFunctor<kKind>::kM];
+    std::vector<double> xxd(out.x.begin(), out.x.begin() + nv);
+    xxd.insert(xxd.end(), out.xd.begin(), out.xd.begin() + nv);
+    DoubleSupportStartFunctor<kKind>{&gm_}(xxd.data(), f);
+    out.step_width_m = f[DoubleSupportStartFunctor<kKind>::kM - 1];
+  }
 }
 
 // Same model and size: the solution's step variables as they are. A simple-model solution seeding the full
@@ -653,6 +683,52 @@ void GaitProblem<kKind>::warm_start(const GaitSolution& s, int step) {
     const size_t end = static_cast<size_t>(S.first_var + S.num_vars);
     for (size_t i = static_cast<size_t>(S.alpha_ds); i < end; ++i) nlp_.x0[i] = s.z[src++];
   }
+}
+
+template <CassieModelKind kKind>
+void GaitProblem<kKind>::extract_multipliers(const SolveResult& r, GaitSolution& out, int step) const {
+  const StepVars& S = steps[static_cast<size_t>(step)];
+  if (r.bound_lo_mult.size() != static_cast<size_t>(nlp_.num_vars) ||
+      r.row_mult.size() != static_cast<size_t>(nlp_.num_rows)) {
+    return;
+  }
+  auto slice = [](const std::vector<double>& v, int first, int count) {
+    return std::vector<double>(v.begin() + first, v.begin() + first + count);
+  };
+  out.bound_lo_mult = slice(r.bound_lo_mult, S.first_var, S.num_vars);
+  out.bound_hi_mult = slice(r.bound_hi_mult, S.first_var, S.num_vars);
+  out.row_mult = slice(r.row_mult, S.first_row, S.num_rows);
+  out.close_row_mult = slice(r.row_mult, S.close_first_row, S.close_num_rows);
+}
+
+// A step's variables and rows depend on the model and grid only (the speeds enter bounds and
+// coefficients), and so do a closure's; the pair's one extra row is its gauge.
+template <CassieModelKind kKind>
+bool GaitProblem<kKind>::warm_start_multipliers(const std::vector<const GaitSolution*>& warm, SolveResult& out) const {
+  if (warm.size() < steps.size()) return false;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const GaitSolution* s = warm[i];
+    const StepVars& S = steps[i];
+    if (s == nullptr || s->nv != kNv || s->bound_lo_mult.size() != static_cast<size_t>(S.num_vars) ||
+        s->bound_hi_mult.size() != static_cast<size_t>(S.num_vars) ||
+        s->row_mult.size() != static_cast<size_t>(S.num_rows) ||
+        s->close_row_mult.size() != static_cast<size_t>(S.close_num_rows)) {
+      return false;
+    }
+  }
+  out.bound_lo_mult.assign(static_cast<size_t>(nlp_.num_vars), 0.0);
+  out.bound_hi_mult.assign(static_cast<size_t>(nlp_.num_vars), 0.0);
+  out.row_mult.assign(static_cast<size_t>(nlp_.num_rows), 0.0);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const GaitSolution& s = *warm[i];
+    const StepVars& S = steps[i];
+    std::copy(s.bound_lo_mult.begin(), s.bound_lo_mult.end(), out.bound_lo_mult.begin() + S.first_var);
+    std::copy(s.bound_hi_mult.begin(), s.bound_hi_mult.end(), out.bound_hi_mult.begin() + S.first_var);
+    std::copy(s.row_mult.begin(), s.row_mult.end(), out.row_mult.begin() + S.first_row);
+    std::copy(s.close_row_mult.begin(), s.close_row_mult.end(), out.row_mult.begin() + S.close_first_row);
+  }
+  out.z = nlp_.x0;
+  return true;
 }
 
 }  // namespace gaits::opt

@@ -12,14 +12,13 @@ namespace {
 struct PolishedResult : SolveResult {
   std::string hessian;
 };
-constexpr int kMaxGaussNewtonIterations = 100;
-PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options) {
+PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options, const SolveResult* warm) {
   const bool polish = options.hessian == HessianModel::kGaussNewton && options.max_iter > 0;
   SolverOptions first = options;
   if (polish) {
     first.acceptable_tol = 1.0;  // the scaled dual error is what stalls; the other two decide
     first.acceptable_obj_change_tol = 1e-8;
-    first.acceptable_iter = 10;
+    first.acceptable_iter = options.polish_acceptable_iter;
     // Measured (simple model, v_x 0.6, v_y ±0.1, warm from v_y = 0): 3000 Gauss-Newton iterations
     // (478 s) without reaching the acceptable level, then the exact Hessian was optimal in 6. Its
     // Gauss-Newton stage is on the optimum's cost by iteration ~50 and then wanders (constraint
@@ -27,15 +26,16 @@ PolishedResult newton_polished(BlockNlp& nlp, const SolverOptions& options) {
     // simple --vx 0.6 --vy 0.1`); at 100, 103 / 13.3 s to the same cost (2e-6). Every other
     // Gauss-Newton solve measured ends before 100 (the longest, the simple model on the full grid
     // that seeds the full table: 111 before, now 100 + 6 exact).
-    first.max_iter = std::min(options.max_iter, kMaxGaussNewtonIterations);
+    first.max_iter = std::min(options.max_iter, options.max_gauss_newton_iter);
   }
   PolishedResult r;
-  static_cast<SolveResult&>(r) = solve_with_ipopt(nlp, first);
+  static_cast<SolveResult&>(r) = solve_with_ipopt(nlp, first, warm);
   r.hessian = hessian_model_name(options.hessian);
   if (!polish || r.optimal || r.z.empty()) return r;
   nlp.x0 = r.z;
   SolverOptions second = options;
   second.hessian = HessianModel::kExact;
+  second.warm_mu_init = second.warm_bound_push = 1e-9;  // the Newton finish of a nearly optimal iterate
   const SolveResult p = solve_with_ipopt(nlp, second, &r);
   const int gn_iterations = r.iterations;
   const double gn_ipopt = r.ipopt_seconds, gn_eval = r.eval_seconds, gn_total = r.total_seconds;
@@ -61,7 +61,9 @@ std::vector<GaitSolution> solve_model(const GaitSettings& settings, const Solver
   for (int i = 0; i < n_steps && i < static_cast<int>(warm.size()); ++i) {
     if (warm[static_cast<size_t>(i)] != nullptr) problem.warm_start(*warm[static_cast<size_t>(i)], i);
   }
-  const PolishedResult r = newton_polished(problem.nlp(), own_options);
+  SolveResult duals;
+  const bool warm_duals = own_options.warm_start_duals && problem.warm_start_multipliers(warm, duals);
+  const PolishedResult r = newton_polished(problem.nlp(), own_options, warm_duals ? &duals : nullptr);
   std::vector<GaitSolution> out(static_cast<size_t>(n_steps));
   for (int i = 0; i < n_steps; ++i) {
     GaitSolution& s = out[static_cast<size_t>(i)];
@@ -69,6 +71,7 @@ std::vector<GaitSolution> solve_model(const GaitSettings& settings, const Solver
     s.cost = r.objective;
     if (!r.z.empty()) {
       problem.extract(r.z, s, i);
+      problem.extract_multipliers(r, s, i);
       if (n_steps > 1) {
         s.cost = 0.0;
         const BlockNlp& nlp = problem.nlp();

@@ -275,12 +275,12 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
     // Start at the given primal-dual point, barely pushed off the bounds, with a barrier small
     // enough not to pull it back to the centre: the iterate is nearly optimal already.
     opt.SetStringValue("warm_start_init_point", "yes");
-    opt.SetNumericValue("mu_init", 1e-9);
-    opt.SetNumericValue("warm_start_bound_push", 1e-9);
-    opt.SetNumericValue("warm_start_bound_frac", 1e-9);
-    opt.SetNumericValue("warm_start_slack_bound_push", 1e-9);
-    opt.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
-    opt.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    opt.SetNumericValue("mu_init", o.warm_mu_init);
+    opt.SetNumericValue("warm_start_bound_push", o.warm_bound_push);
+    opt.SetNumericValue("warm_start_bound_frac", o.warm_bound_push);
+    opt.SetNumericValue("warm_start_slack_bound_push", o.warm_bound_push);
+    opt.SetNumericValue("warm_start_slack_bound_frac", o.warm_bound_push);
+    opt.SetNumericValue("warm_start_mult_bound_push", o.warm_bound_push);
   }
   if (o.derivative_test) {
     opt.SetStringValue("derivative_test", o.hessian == HessianModel::kExact ? "second-order" : "first-order");

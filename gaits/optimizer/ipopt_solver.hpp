@@ -57,6 +57,19 @@ struct SolverOptions {
   double acceptable_tol = 0.0;
   double acceptable_obj_change_tol = 1e20;
   int acceptable_iter = 15;
+  // The barrier and the bound pushes of a primal-dual warm start (solve_with_ipopt with `warm`):
+  // 1e-9 for the Newton finish of a nearly optimal iterate (gait_solve.hpp); a neighbouring gait's
+  // point (the library's continuation, gait_solve.hpp) is further from its optimum.
+  double warm_mu_init = 1e-9;
+  double warm_bound_push = 1e-9;
+  // solve_gait_steps: start from the warm solutions' multipliers too (a primal-dual warm start with
+  // warm_mu_init, warm_bound_push) when every step has a source of its own layout.
+  bool warm_start_duals = false;
+  // The acceptable iterates in a row after which a Gauss-Newton stage stops for the exact-Hessian
+  // finish (gait_solve.hpp).
+  int polish_acceptable_iter = 10;
+  // The most Gauss-Newton iterations before the exact-Hessian finish (gait_solve.hpp).
+  int max_gauss_newton_iter = 100;
 };
 
 struct SolveResult {

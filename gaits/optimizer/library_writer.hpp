@@ -1,7 +1,8 @@
 #pragma once
 // Writes solved gaits as the firmware's gait library (gaits/gait_library.hpp): generated C++ with
 // one `const GaitLibraryEntry kGaitLibraryEntries[]` (durations and Bézier coefficients only),
-// `const GaitLibrary kGaitLibrary`, and the full tables `kGaitLibraryPlans` (host-only writer).
+// `const GaitLibrary <symbol>` (kGaitLibraryFull or kGaitLibrarySimple), and the full tables
+// `<symbol>Plans` (host-only writer).
 #include <string>
 #include <vector>
 
@@ -22,9 +23,10 @@ struct LibraryEntryReport {
 // (and writes nothing) if these do not hold or the file cannot be written. `command` is the command line that produced the file. If
 // `shared_symbol` is not empty, entry `shared_index`'s full table is not written here: its plan
 // points at that GaitTable (declared in gaits/gait_tables.hpp, written by write_gait_table from
-// the same solution), so the data is generated once.
+// the same solution), so the data is generated once. `symbol` names the library (gait_library.hpp
+// declares both models' libraries and their plans).
 bool write_gait_library(const std::vector<GaitSolution>& solutions, const std::vector<LibraryEntryReport>& reports,
-                        int num_vx, const std::string& command, const std::string& path, int shared_index = -1,
-                        const std::string& shared_symbol = "");
+                        int num_vx, const std::string& command, const std::string& path, const std::string& symbol,
+                        int shared_index = -1, const std::string& shared_symbol = "");
 
 }  // namespace gaits::opt

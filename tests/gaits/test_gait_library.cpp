@@ -2,7 +2,7 @@
 // grids whose coefficients are bilinear in (v_x, v_y)) and hand-computed blends of the baked
 // entries, bit-for-bit grid points, per-axis clamping, non-finite commands, library validation
 // (rectangular, increasing, symmetric v_y grid, bounded counts); the baked library
-// (gaits/gait_library_table.cpp), for any valid baked grid: validity, the (0, 0) entry and its plan,
+// (gaits/gait_library_{full,simple}_table.cpp, both), for any valid baked grid: validity, the (0, 0) entry and its plan,
 // durations inside the NLP's bounds, entries equal to their checked tables, continuity of the Bézier
 // start coefficients along every row (v_x) and every column (v_y), flash size.
 #include <climits>
@@ -119,15 +119,27 @@ void check_bilinear(const GaitLibraryEntry& a00, const GaitLibraryEntry& a10, co
                     out.alpha_ss[o][k], tol);
 }
 
-int baked_count() { return gaits::kGaitLibrary.num_vx * gaits::kGaitLibrary.num_vy; }
-const GaitLibraryEntry& baked_at(int ix, int iy) {
-  return gaits::kGaitLibrary.entries[iy * gaits::kGaitLibrary.num_vx + ix];
-}
+// Both baked libraries (the firmware links one: GAIT_LIBRARY), each with its plans and the
+// stepping-in-place table that is its (0, 0) entry.
+struct Baked {
+  const GaitLibrary* library;
+  const gaits::GaitLibraryPlans* plans;
+  const gaits::GaitTable* stepping;
+  gaits::GaitModel model;
+};
+const Baked kBaked[] = {
+    {&gaits::kGaitLibraryFull, &gaits::kGaitLibraryFullPlans, &gaits::kGaitSteppingFull, gaits::GaitModel::kFull},
+    {&gaits::kGaitLibrarySimple, &gaits::kGaitLibrarySimplePlans, &gaits::kGaitSteppingSimple,
+     gaits::GaitModel::kSimple},
+};
+
+int baked_count(const GaitLibrary& lib) { return lib.num_vx * lib.num_vy; }
+const GaitLibraryEntry& baked_at(const GaitLibrary& lib, int ix, int iy) { return lib.entries[iy * lib.num_vx + ix]; }
 
 // Index of the baked (0, 0) entry, or −1.
-int baked_zero_index() {
-  for (int i = 0; i < baked_count(); ++i)
-    if (gaits::kGaitLibrary.entries[i].vx_mps == 0.0 && gaits::kGaitLibrary.entries[i].vy_mps == 0.0) return i;
+int baked_zero_index(const GaitLibrary& lib) {
+  for (int i = 0; i < baked_count(lib); ++i)
+    if (lib.entries[i].vx_mps == 0.0 && lib.entries[i].vy_mps == 0.0) return i;
   return -1;
 }
 
@@ -152,14 +164,16 @@ TEST(GaitLibrary, ReturnsTheGridEntryBitForBitAtEveryGridPoint) {
   GaitLibraryEntry out = poisoned();
   CHECK(gaits::interpolate_gait(kSyntheticLibrary, -0.0, -0.0, out) == GaitInterpolationStatus::kOk);
   CHECK(same_bits(synthetic_at(1, 1), out));
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  for (int iy = 0; iy < lib.num_vy; ++iy)
-    for (int ix = 0; ix < lib.num_vx; ++ix) {
-      out = poisoned();
-      CHECK(gaits::interpolate_gait(lib, baked_at(ix, iy).vx_mps, baked_at(ix, iy).vy_mps, out) ==
-            GaitInterpolationStatus::kOk);
-      CHECK(same_bits(baked_at(ix, iy), out));
-    }
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    for (int iy = 0; iy < lib.num_vy; ++iy)
+      for (int ix = 0; ix < lib.num_vx; ++ix) {
+        out = poisoned();
+        CHECK(gaits::interpolate_gait(lib, baked_at(lib, ix, iy).vx_mps, baked_at(lib, ix, iy).vy_mps, out) ==
+              GaitInterpolationStatus::kOk);
+        CHECK(same_bits(baked_at(lib, ix, iy), out));
+      }
+  }
 }
 
 TEST(GaitLibrary, MatchesTheClosedFormOfABilinearSyntheticLibrary) {
@@ -179,40 +193,43 @@ TEST(GaitLibrary, MatchesTheClosedFormOfABilinearSyntheticLibrary) {
 TEST(GaitLibrary, IsTheHandComputedBlendOfNeighbouringBakedEntries) {
   // Along every row (vx), along every column (vy), and inside every cell: the blend computed here
   // from the entries. On a grid line the blend is the 1-D one (the other weight is 0).
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  CHECK(lib.num_vx >= 2);
-  const double weights[] = {0.5, 0.25, 0.9};
-  int blends = 0;
-  for (int iy = 0; iy < lib.num_vy; ++iy)
-    for (int ix = 0; ix < lib.num_vx; ++ix) {
-      const int jx = ix + 1 < lib.num_vx ? ix + 1 : ix;  // the row neighbour, or none
-      const int jy = iy + 1 < lib.num_vy ? iy + 1 : iy;  // the column neighbour, or none
-      const GaitLibraryEntry& a00 = baked_at(ix, iy);
-      const GaitLibraryEntry& a10 = baked_at(jx, iy);
-      const GaitLibraryEntry& a01 = baked_at(ix, jy);
-      const GaitLibraryEntry& a11 = baked_at(jx, jy);
-      for (double w : weights) {
-        // (blend in x, blend in y): row, column, cell; each only where the neighbours exist.
-        const bool cases[3][2] = {{true, false}, {false, true}, {true, true}};
-        for (const auto& c : cases) {
-          if ((c[0] && jx == ix) || (c[1] && jy == iy)) continue;
-          const double vx = c[0] ? a00.vx_mps + w * (a10.vx_mps - a00.vx_mps) : a00.vx_mps;
-          const double vy = c[1] ? a00.vy_mps + w * (a01.vy_mps - a00.vy_mps) : a00.vy_mps;
-          // vx, vy are rounded: blend at their own weights.
-          const double wx = c[0] ? (vx - a00.vx_mps) / (a10.vx_mps - a00.vx_mps) : 0.0;
-          const double wy = c[1] ? (vy - a00.vy_mps) / (a01.vy_mps - a00.vy_mps) : 0.0;
-          GaitLibraryEntry out = poisoned();
-          CHECK(gaits::interpolate_gait(lib, vx, vy, out) == GaitInterpolationStatus::kOk);
-          DOUBLES_EQUAL(vx, out.vx_mps, 0.0);
-          DOUBLES_EQUAL(vy, out.vy_mps, 0.0);
-          check_bilinear(a00, a10, a01, a11, wx, wy, out, 1e-15);
-          ++blends;
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    // The simple library is a grid; the full one is its (0, 0) entry alone for now (docs/gaits.md).
+    CHECK(lib.num_vx >= (baked.model == gaits::GaitModel::kSimple ? 2 : 1));
+    const double weights[] = {0.5, 0.25, 0.9};
+    int blends = 0;
+    for (int iy = 0; iy < lib.num_vy; ++iy)
+      for (int ix = 0; ix < lib.num_vx; ++ix) {
+        const int jx = ix + 1 < lib.num_vx ? ix + 1 : ix;  // the row neighbour, or none
+        const int jy = iy + 1 < lib.num_vy ? iy + 1 : iy;  // the column neighbour, or none
+        const GaitLibraryEntry& a00 = baked_at(lib, ix, iy);
+        const GaitLibraryEntry& a10 = baked_at(lib, jx, iy);
+        const GaitLibraryEntry& a01 = baked_at(lib, ix, jy);
+        const GaitLibraryEntry& a11 = baked_at(lib, jx, jy);
+        for (double w : weights) {
+          // (blend in x, blend in y): row, column, cell; each only where the neighbours exist.
+          const bool cases[3][2] = {{true, false}, {false, true}, {true, true}};
+          for (const auto& c : cases) {
+            if ((c[0] && jx == ix) || (c[1] && jy == iy)) continue;
+            const double vx = c[0] ? a00.vx_mps + w * (a10.vx_mps - a00.vx_mps) : a00.vx_mps;
+            const double vy = c[1] ? a00.vy_mps + w * (a01.vy_mps - a00.vy_mps) : a00.vy_mps;
+            // vx, vy are rounded: blend at their own weights.
+            const double wx = c[0] ? (vx - a00.vx_mps) / (a10.vx_mps - a00.vx_mps) : 0.0;
+            const double wy = c[1] ? (vy - a00.vy_mps) / (a01.vy_mps - a00.vy_mps) : 0.0;
+            GaitLibraryEntry out = poisoned();
+            CHECK(gaits::interpolate_gait(lib, vx, vy, out) == GaitInterpolationStatus::kOk);
+            DOUBLES_EQUAL(vx, out.vx_mps, 0.0);
+            DOUBLES_EQUAL(vy, out.vy_mps, 0.0);
+            check_bilinear(a00, a10, a01, a11, wx, wy, out, 1e-15);
+            ++blends;
+          }
         }
       }
-    }
-  const int rows = (lib.num_vx - 1) * lib.num_vy, cols = lib.num_vx * (lib.num_vy - 1);
-  const int cells = (lib.num_vx - 1) * (lib.num_vy - 1);
-  LONGS_EQUAL(3 * (rows + cols + cells), blends);
+    const int rows = (lib.num_vx - 1) * lib.num_vy, cols = lib.num_vx * (lib.num_vy - 1);
+    const int cells = (lib.num_vx - 1) * (lib.num_vy - 1);
+    LONGS_EQUAL(3 * (rows + cols + cells), blends);
+  }
 }
 
 TEST(GaitLibrary, ClampsEachAxisToItsEdgeAndInterpolatesTheOther) {
@@ -247,26 +264,28 @@ TEST(GaitLibrary, ClampsEachAxisToItsEdgeAndInterpolatesTheOther) {
   CHECK(same_bits(-left.vy_mps, right.vy_mps));
 
   // The baked grid: beyond either end of every row and every column, the edge entry.
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  for (int iy = 0; iy < lib.num_vy; ++iy) {
-    const double vy = baked_at(0, iy).vy_mps;
-    out = poisoned();
-    CHECK(gaits::interpolate_gait(lib, baked_at(0, iy).vx_mps - 0.3, vy, out) == GaitInterpolationStatus::kClamped);
-    CHECK(same_bits(baked_at(0, iy), out));
-    out = poisoned();
-    CHECK(gaits::interpolate_gait(lib, baked_at(lib.num_vx - 1, iy).vx_mps + 0.3, vy, out) ==
-          GaitInterpolationStatus::kClamped);
-    CHECK(same_bits(baked_at(lib.num_vx - 1, iy), out));
-  }
-  for (int ix = 0; ix < lib.num_vx; ++ix) {
-    const double vx = baked_at(ix, 0).vx_mps;
-    out = poisoned();
-    CHECK(gaits::interpolate_gait(lib, vx, baked_at(ix, 0).vy_mps - 0.3, out) == GaitInterpolationStatus::kClamped);
-    CHECK(same_bits(baked_at(ix, 0), out));
-    out = poisoned();
-    CHECK(gaits::interpolate_gait(lib, vx, baked_at(ix, lib.num_vy - 1).vy_mps + 0.3, out) ==
-          GaitInterpolationStatus::kClamped);
-    CHECK(same_bits(baked_at(ix, lib.num_vy - 1), out));
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    for (int iy = 0; iy < lib.num_vy; ++iy) {
+      const double vy = baked_at(lib, 0, iy).vy_mps;
+      out = poisoned();
+      CHECK(gaits::interpolate_gait(lib, baked_at(lib, 0, iy).vx_mps - 0.3, vy, out) == GaitInterpolationStatus::kClamped);
+      CHECK(same_bits(baked_at(lib, 0, iy), out));
+      out = poisoned();
+      CHECK(gaits::interpolate_gait(lib, baked_at(lib, lib.num_vx - 1, iy).vx_mps + 0.3, vy, out) ==
+            GaitInterpolationStatus::kClamped);
+      CHECK(same_bits(baked_at(lib, lib.num_vx - 1, iy), out));
+    }
+    for (int ix = 0; ix < lib.num_vx; ++ix) {
+      const double vx = baked_at(lib, ix, 0).vx_mps;
+      out = poisoned();
+      CHECK(gaits::interpolate_gait(lib, vx, baked_at(lib, ix, 0).vy_mps - 0.3, out) == GaitInterpolationStatus::kClamped);
+      CHECK(same_bits(baked_at(lib, ix, 0), out));
+      out = poisoned();
+      CHECK(gaits::interpolate_gait(lib, vx, baked_at(lib, ix, lib.num_vy - 1).vy_mps + 0.3, out) ==
+            GaitInterpolationStatus::kClamped);
+      CHECK(same_bits(baked_at(lib, ix, lib.num_vy - 1), out));
+    }
   }
 }
 
@@ -275,7 +294,7 @@ TEST(GaitLibrary, RejectsNonFiniteCommandsOnEitherAxisWithTheEntryNearestStandin
   const double inf = std::numeric_limits<double>::infinity();
   const double commands[][2] = {{nan, 0.0}, {inf, 0.0}, {-inf, 0.1}, {0.1, nan}, {0.0, inf},
                                 {0.2, -inf}, {nan, nan}, {inf, -inf}};
-  const int zero = baked_zero_index();
+  const int zero = baked_zero_index(gaits::kGaitLibrary);
   CHECK(zero >= 0);
   for (const auto& c : commands) {
     GaitLibraryEntry out = poisoned();
@@ -439,33 +458,37 @@ TEST(GaitLibrary, NByOneGridInterpolatesInVxOnly) {
 }
 
 TEST(GaitLibrary, BakedLibraryIsAValidGridWithStandingStill) {
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  CHECK(gaits::gait_library_is_valid(lib));
-  CHECK(lib.model == gaits::GaitModel::kSimple);
-  CHECK(baked_zero_index() >= 0);
-  for (int i = 0; i < baked_count(); ++i) {
-    const GaitLibraryEntry& e = lib.entries[i];
-    // GaitSettings: T_ss fixed at 0.40 s, T_ds free in [0.03, 0.08] s (IPOPT may sit 1e-8 outside).
-    DOUBLES_EQUAL(0.40, e.ss_duration_s, 1e-9);
-    CHECK(e.ds_duration_s >= 0.03 - 1e-8 && e.ds_duration_s <= 0.08 + 1e-8);
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    CHECK(gaits::gait_library_is_valid(lib));
+    CHECK(lib.model == baked.model);
+    CHECK(baked_zero_index(lib) >= 0);
+    for (int i = 0; i < baked_count(lib); ++i) {
+      const GaitLibraryEntry& e = lib.entries[i];
+      // GaitSettings: T_ss fixed at 0.40 s, T_ds free in [0.03, 0.08] s (IPOPT may sit 1e-8 outside).
+      DOUBLES_EQUAL(0.40, e.ss_duration_s, 1e-9);
+      CHECK(e.ds_duration_s >= 0.03 - 1e-8 && e.ds_duration_s <= 0.08 + 1e-8);
+    }
   }
 }
 
 // The compact entries and the full tables (what the checker checks) come from the same solves:
 // every entry must be its table's speeds, durations and coefficients bit for bit.
 TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  LONGS_EQUAL(baked_count(), gaits::kGaitLibraryPlans.num_tables);
-  for (int i = 0; i < baked_count(); ++i) {
-    const GaitLibraryEntry& e = lib.entries[i];
-    const gaits::GaitTable& t = *gaits::kGaitLibraryPlans.tables[i];
-    CHECK(t.model == lib.model);
-    CHECK(same_bits(e.vx_mps, t.vx_mps) && same_bits(e.vy_mps, t.vy_mps));
-    CHECK(same_bits(e.ds_duration_s, t.ds_duration_s) && same_bits(e.ss_duration_s, t.ss_duration_s));
-    for (int o = 0; o < kDsOutputs; ++o)
-      for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ds[o][k], t.alpha_ds[o][k]));
-    for (int o = 0; o < kSsOutputs; ++o)
-      for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ss[o][k], t.alpha_ss[o][k]));
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    LONGS_EQUAL(baked_count(lib), (*baked.plans).num_tables);
+    for (int i = 0; i < baked_count(lib); ++i) {
+      const GaitLibraryEntry& e = lib.entries[i];
+      const gaits::GaitTable& t = *(*baked.plans).tables[i];
+      CHECK(t.model == lib.model);
+      CHECK(same_bits(e.vx_mps, t.vx_mps) && same_bits(e.vy_mps, t.vy_mps));
+      CHECK(same_bits(e.ds_duration_s, t.ds_duration_s) && same_bits(e.ss_duration_s, t.ss_duration_s));
+      for (int o = 0; o < kDsOutputs; ++o)
+        for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ds[o][k], t.alpha_ds[o][k]));
+      for (int o = 0; o < kSsOutputs; ++o)
+        for (int k = 0; k < kBezierCoefficients; ++k) CHECK(same_bits(e.alpha_ss[o][k], t.alpha_ss[o][k]));
+    }
   }
 }
 
@@ -473,12 +496,14 @@ TEST(GaitLibrary, EveryEntryIsItsCheckedTable) {
 // one solve: gait-library --stepping-table), and its plan is that very table; with
 // EveryEntryIsItsCheckedTable, the entry the firmware blends at (0, 0) is the checked stepping gait.
 TEST(GaitLibrary, SteppingSimpleGaitIsTheLibraryPlanAtZeroSpeed) {
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  CHECK(lib.model == gaits::GaitModel::kSimple);
-  const int at_zero = baked_zero_index();
-  CHECK(at_zero >= 0);
-  CHECK(at_zero < gaits::kGaitLibraryPlans.num_tables);
-  CHECK(gaits::kGaitLibraryPlans.tables[at_zero] == &gaits::kGaitSteppingSimple);
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    CHECK(lib.model == baked.model);
+    const int at_zero = baked_zero_index(lib);
+    CHECK(at_zero >= 0);
+    CHECK(at_zero < (*baked.plans).num_tables);
+    CHECK((*baked.plans).tables[at_zero] == baked.stepping);
+  }
 }
 
 namespace {
@@ -528,32 +553,35 @@ TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVx) {
   // 0.02 m is under half that drift at |v_y| = 0.1 (0.043 m); angles 0.1 rad — the torso pitch band is [−0.05, 0.10] rad, a
   // larger change would cross most of it; sole pitch 0.01; T_ds 0.01 s (its band is 0.05 s wide).
   // Every row of the grid is held to the same bounds.
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  StartCoefficientChange worst;
-  for (int iy = 0; iy < lib.num_vy; ++iy)
-    for (int ix = 0; ix + 1 < lib.num_vx; ++ix) {
-      const GaitLibraryEntry& a = baked_at(ix, iy);
-      const GaitLibraryEntry& b = baked_at(ix + 1, iy);
-      worst.add(a, b, 0.2 / (b.vx_mps - a.vx_mps));  // bounds are stated per 0.2 m/s of command
-      // Faster forward ⇒ the landing (stance) foot further ahead of the COM and the lifting (swing)
-      // foot further behind it: the forward offsets are monotone in v_x.
-      CHECK(b.alpha_ds[0][0] < a.alpha_ds[0][0]);
-      CHECK(b.alpha_ss[0][0] < a.alpha_ss[0][0]);
-      CHECK(b.alpha_ss[4][0] > a.alpha_ss[4][0]);
-    }
-  UT_PRINT(StringFromFormat("%d pairs along rows; worst change of start coefficients per 0.2 m/s: forward %.4g m, "
-                            "lateral %.4g m, vertical %.4g m, angle %.4g rad, sole pitch %.4g, T_ds %.4g s",
-                            worst.pairs, worst.fwd_m, worst.lat_m, worst.vert_m, worst.ang_rad, worst.pitch,
-                            worst.tds_s)
-               .asCharString());
-  CHECK(lib.num_vx >= 2);
-  LONGS_EQUAL((lib.num_vx - 1) * lib.num_vy, worst.pairs);
-  CHECK(worst.fwd_m < 0.075);
-  CHECK(worst.lat_m < 0.02);
-  CHECK(worst.vert_m < 0.01);
-  CHECK(worst.ang_rad < 0.1);
-  CHECK(worst.pitch < 0.01);
-  CHECK(worst.tds_s < 0.01);
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    StartCoefficientChange worst;
+    for (int iy = 0; iy < lib.num_vy; ++iy)
+      for (int ix = 0; ix + 1 < lib.num_vx; ++ix) {
+        const GaitLibraryEntry& a = baked_at(lib, ix, iy);
+        const GaitLibraryEntry& b = baked_at(lib, ix + 1, iy);
+        worst.add(a, b, 0.2 / (b.vx_mps - a.vx_mps));  // bounds are stated per 0.2 m/s of command
+        // Faster forward ⇒ the landing (stance) foot further ahead of the COM and the lifting (swing)
+        // foot further behind it: the forward offsets are monotone in v_x.
+        CHECK(b.alpha_ds[0][0] < a.alpha_ds[0][0]);
+        CHECK(b.alpha_ss[0][0] < a.alpha_ss[0][0]);
+        CHECK(b.alpha_ss[4][0] > a.alpha_ss[4][0]);
+      }
+    UT_PRINT(StringFromFormat("%d pairs along rows; worst change of start coefficients per 0.2 m/s: forward %.4g m, "
+                              "lateral %.4g m, vertical %.4g m, angle %.4g rad, sole pitch %.4g, T_ds %.4g s",
+                              worst.pairs, worst.fwd_m, worst.lat_m, worst.vert_m, worst.ang_rad, worst.pitch,
+                              worst.tds_s)
+                 .asCharString());
+    // The simple library is a grid; the full one is its (0, 0) entry alone for now (docs/gaits.md).
+    CHECK(lib.num_vx >= (baked.model == gaits::GaitModel::kSimple ? 2 : 1));
+    LONGS_EQUAL((lib.num_vx - 1) * lib.num_vy, worst.pairs);
+    CHECK(worst.fwd_m < 0.075);
+    CHECK(worst.lat_m < 0.02);
+    CHECK(worst.vert_m < 0.01);
+    CHECK(worst.ang_rad < 0.1);
+    CHECK(worst.pitch < 0.01);
+    CHECK(worst.tds_s < 0.01);
+  }
 }
 
 TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVy) {
@@ -576,39 +604,51 @@ TEST(GaitLibrary, BakedStartCoefficientsAreContinuousInVy) {
   // On a one-row grid (v_y = 0 only, as the library was first baked: 3 × 1) there is no column pair;
   // the test then checks that it compared none and that every bound holds trivially, so it comes
   // into force by itself when v_y rows are baked.
-  const GaitLibrary& lib = gaits::kGaitLibrary;
-  StartCoefficientChange worst;
-  for (int ix = 0; ix < lib.num_vx; ++ix)
-    for (int iy = 0; iy + 1 < lib.num_vy; ++iy) {
-      const GaitLibraryEntry& a = baked_at(ix, iy);
-      const GaitLibraryEntry& b = baked_at(ix, iy + 1);
-      worst.add(a, b, 0.1 / (b.vy_mps - a.vy_mps));  // bounds are stated per 0.1 m/s of command
+  for (const Baked& baked : kBaked) {
+    const GaitLibrary& lib = *baked.library;
+    StartCoefficientChange worst;
+    for (int ix = 0; ix < lib.num_vx; ++ix)
+      for (int iy = 0; iy + 1 < lib.num_vy; ++iy) {
+        const GaitLibraryEntry& a = baked_at(lib, ix, iy);
+        const GaitLibraryEntry& b = baked_at(lib, ix, iy + 1);
+        worst.add(a, b, 0.1 / (b.vy_mps - a.vy_mps));  // bounds are stated per 0.1 m/s of command
+      }
+    UT_PRINT(StringFromFormat("%d pairs along columns; worst change of start coefficients per 0.1 m/s: lateral "
+                              "%.4g m, forward %.4g m, vertical %.4g m, angle %.4g rad, sole pitch %.4g, T_ds %.4g s",
+                              worst.pairs, worst.lat_m, worst.fwd_m, worst.vert_m, worst.ang_rad, worst.pitch,
+                              worst.tds_s)
+                 .asCharString());
+    LONGS_EQUAL(lib.num_vx * (lib.num_vy - 1), worst.pairs);
+    if (worst.pairs == 0) {
+      LONGS_EQUAL(1, lib.num_vy);
+      CHECK(worst.lat_m == 0 && worst.fwd_m == 0 && worst.vert_m == 0 && worst.ang_rad == 0 && worst.pitch == 0 &&
+            worst.tds_s == 0);
     }
-  UT_PRINT(StringFromFormat("%d pairs along columns; worst change of start coefficients per 0.1 m/s: lateral "
-                            "%.4g m, forward %.4g m, vertical %.4g m, angle %.4g rad, sole pitch %.4g, T_ds %.4g s",
-                            worst.pairs, worst.lat_m, worst.fwd_m, worst.vert_m, worst.ang_rad, worst.pitch,
-                            worst.tds_s)
-               .asCharString());
-  LONGS_EQUAL(lib.num_vx * (lib.num_vy - 1), worst.pairs);
-  if (worst.pairs == 0) {
-    LONGS_EQUAL(1, lib.num_vy);
-    CHECK(worst.lat_m == 0 && worst.fwd_m == 0 && worst.vert_m == 0 && worst.ang_rad == 0 && worst.pitch == 0 &&
-          worst.tds_s == 0);
+    CHECK(worst.lat_m < 0.06);
+    CHECK(worst.fwd_m < 0.02);
+    CHECK(worst.vert_m < 0.02);
+    CHECK(worst.ang_rad < 0.1);
+    CHECK(worst.pitch < 0.01);
+    CHECK(worst.tds_s < 0.01);
   }
-  CHECK(worst.lat_m < 0.06);
-  CHECK(worst.fwd_m < 0.02);
-  CHECK(worst.vert_m < 0.02);
-  CHECK(worst.ang_rad < 0.1);
-  CHECK(worst.pitch < 0.01);
-  CHECK(worst.tds_s < 0.01);
 }
 
 TEST(GaitLibrary, FitsItsFlashBudget) {
   // 4 doubles + (6 + 9) × 7 Bézier coefficients = 109 doubles.
   LONGS_EQUAL(109 * 8, sizeof(GaitLibraryEntry));
   CHECK(sizeof(GaitLibraryEntry) * 10 < sizeof(gaits::GaitTable));
-  const std::size_t bytes = gaits::gait_library_flash_bytes(baked_count());
-  LONGS_EQUAL(baked_count() * 872 + sizeof(GaitLibrary), bytes);
-  CHECK(bytes <= gaits::kGaitLibraryFlashBudget_bytes);
+  for (const Baked& baked : kBaked) {
+    const std::size_t bytes = gaits::gait_library_flash_bytes(baked_count(*baked.library));
+    LONGS_EQUAL(baked_count(*baked.library) * 872 + sizeof(GaitLibrary), bytes);
+    CHECK(bytes <= gaits::kGaitLibraryFlashBudget_bytes);
+  }
   CHECK(gaits::kGaitLibraryFlashBudget_bytes <= 2048u * 1024u);  // linker/cortex_m7_mps2_an500.ld FLASH
+}
+
+// The build's library (GAIT_LIBRARY, default full) is one of the two, with its own plans.
+TEST(GaitLibrary, TheFirmwaresLibraryIsOneOfTheBakedOnes) {
+  const bool full = &gaits::kGaitLibrary == &gaits::kGaitLibraryFull;
+  CHECK(full || &gaits::kGaitLibrary == &gaits::kGaitLibrarySimple);
+  CHECK(&gaits::kGaitLibraryPlans == (full ? &gaits::kGaitLibraryFullPlans : &gaits::kGaitLibrarySimplePlans));
+  CHECK(gaits::kGaitLibrary.model == (full ? gaits::GaitModel::kFull : gaits::GaitModel::kSimple));
 }

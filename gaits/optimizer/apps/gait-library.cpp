@@ -31,6 +31,7 @@
 // optimal); with 3000 allowed it is optimal after 2035 iterations (≈ 250–330 s). Starting IPOPT's
 // barrier at mu_init 1e-4 with bound_push/bound_frac 1e-6 for the warm solves (through an
 // ipopt.opt file) took 2245 iterations, so it is not used. Hence max_iter 3000 by default.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +79,30 @@ std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
+}
+
+// The secant predictor of the continuation along a grid line: from the solutions a, b at two
+// speeds, the point at the next speed, b + r (b − a) with r = (v − v_b) / (v_b − v_a), primal and
+// dual (the bound multipliers kept ≥ 0). Both must have the same layout (one model and grid, both
+// one-step or both pairs); otherwise b itself.
+GaitSolution secant(const GaitSolution& a, const GaitSolution& b, double r) {
+  GaitSolution p = b;
+  auto extrapolate = [r](const std::vector<double>& va, std::vector<double>& vb, bool nonnegative) {
+    for (size_t i = 0; i < vb.size(); ++i) {
+      vb[i] += r * (vb[i] - va[i]);
+      if (nonnegative && vb[i] < 0.0) vb[i] = 0.0;
+    }
+  };
+  if (a.z.size() != b.z.size() || a.row_mult.size() != b.row_mult.size() ||
+      a.bound_lo_mult.size() != b.bound_lo_mult.size() || a.close_row_mult.size() != b.close_row_mult.size()) {
+    return p;
+  }
+  extrapolate(a.z, p.z, false);
+  extrapolate(a.bound_lo_mult, p.bound_lo_mult, true);
+  extrapolate(a.bound_hi_mult, p.bound_hi_mult, true);
+  extrapolate(a.row_mult, p.row_mult, false);
+  extrapolate(a.close_row_mult, p.close_row_mult, false);
+  return p;
 }
 
 // Solves grid speed vx from its solved neighbour with the fallbacks of the file comment.
@@ -138,9 +163,10 @@ std::vector<GaitSolution> solve_pair_at(Run& run, double vx, double vy, const Ga
 // nearer 0 at this v_y (null if none).
 std::vector<GaitSolution> solve_pair_entry(Run& run, double vx, double vy, const GaitSolution* inner_a,
                                            const GaitSolution* inner_b, const GaitSolution* side_a,
-                                           const GaitSolution* side_b, LibraryEntryReport& rep) {
+                                           const GaitSolution* side_b, LibraryEntryReport& rep,
+                                           const std::string& first_label = "") {
   rep.seconds = 0;
-  const std::string from = "warm from vy " + fmt("%.3f", inner_a->vy_mps);
+  const std::string from = first_label.empty() ? "warm from vy " + fmt("%.3f", inner_a->vy_mps) : first_label;
   std::vector<GaitSolution> s = solve_pair_at(run, vx, vy, inner_a, inner_b, from, rep.seconds);
   rep.route = "pair, " + from;
   if (s[0].optimal) return s;
@@ -160,14 +186,19 @@ std::vector<GaitSolution> solve_pair_entry(Run& run, double vx, double vy, const
 int main(int argc, char** argv) {
   // The simple model by default: the walking controller's gaits; its solves are about 7× faster than the
   // full model's (docs/gaits.md, Table 1).
-  std::string model = "simple", out = "gaits/gait_library_table.cpp", stepping_file, stepping_symbol;
+  std::string model = "simple", out = "gaits/gait_library_simple_table.cpp", stepping_file, stepping_symbol, symbol;
   // The grid where every entry passes the independent checker (docs/gaits.md, measured with the
   // pelvis-rate weight on v_x −0.2 … 0.6 × v_y −0.2 … 0.2: every v_y ±0.2 entry fails on pelvis roll,
   // 0.27–0.30 rad off the plan at the end of SS, and so does (−0.2, −0.1); the rest pass).
   double vx_min = 0.0, vx_max = 0.6, vx_step = 0.2;
   double vy_max = 0.1, vy_step = 0.1;
+  // Explicit grids instead (comma-separated speeds): --vx-grid with 0 among them, increasing;
+  // --vy-grid the positive lateral speeds, increasing (the rows at −v_y come with them).
+  std::string vx_list, vy_list;
   double rate_weight = -1.0;  // < 0: the model's default (GaitSettings::base_rate_weight)
-  bool fallback = true, cold = false, dry_run = false;
+  bool fallback = true, cold = false, dry_run = false, predict = false, impact_friction = false,
+       seed_simple = false;
+  double touchdown_margin = -1.0;  // < 0: the model's default (GaitSettings::touchdown_node_margin_mps)
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
   run.options.print_level = 0;
@@ -194,8 +225,11 @@ int main(int argc, char** argv) {
     else if (args.is("--vx-step")) args.take_double(0.01, 2.0, &vx_step);
     else if (args.is("--vy-max")) args.take_double(0.0, 1.0, &vy_max);
     else if (args.is("--vy-step")) args.take_double(0.01, 1.0, &vy_step);
+    else if (args.is("--vx-grid")) args.take(&vx_list);
+    else if (args.is("--vy-grid")) args.take(&vy_list);
     else if (args.is("--rate-weight")) args.take_double(0.0, 1e6, &rate_weight);
     else if (args.is("--out")) args.take(&out);
+    else if (args.is("--symbol")) args.take(&symbol);
     else if (args.is("--max-iter")) args.take_int(0, 100000, &run.options.max_iter);
     else if (args.is("--ds")) args.take_int(2, 200, &ds_intervals);
     else if (args.is("--ss")) args.take_int(2, 200, &ss_intervals);
@@ -203,6 +237,16 @@ int main(int argc, char** argv) {
     else if (args.is("--cold")) cold = true;
     else if (args.is("--dry-run")) dry_run = true;
     else if (args.is("--verbose")) run.options.print_level = 5;
+    else if (args.is("--warm-duals")) {
+      run.options.warm_start_duals = true;
+      if (args.take_double(1e-12, 1.0, &run.options.warm_mu_init)) args.take_double(1e-12, 1.0, &run.options.warm_bound_push);
+    } else if (args.is("--no-warm-duals")) run.options.warm_start_duals = false;
+    else if (args.is("--predict")) predict = true;
+    else if (args.is("--impact-friction")) impact_friction = true;
+    else if (args.is("--seed-simple")) seed_simple = true;
+    else if (args.is("--touchdown-margin")) args.take_double(0.0, 0.05, &touchdown_margin);
+    else if (args.is("--acceptable-iter")) args.take_int(1, 1000, &run.options.polish_acceptable_iter);
+    else if (args.is("--gauss-newton-cap")) args.take_int(1, 100000, &run.options.max_gauss_newton_iter);
     else if (args.is("--hessian")) {
       const char* name = nullptr;
       if (args.take(&name) && !parse_hessian_model(name, &run.options.hessian)) {
@@ -228,39 +272,104 @@ int main(int argc, char** argv) {
   if (ds_intervals > 0) run.settings.ds_intervals = ds_intervals;
   if (ss_intervals > 0) run.settings.ss_intervals = ss_intervals;
   if (rate_weight >= 0.0) run.settings.base_rate_weight = rate_weight;
+  if (impact_friction) run.settings.impact_friction = true;
+  if (touchdown_margin >= 0.0) run.settings.touchdown_node_margin_mps = touchdown_margin;
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0) || !(vy_step > 0) ||
       !(vy_max >= 0)) {
     std::fprintf(stderr, "need vx-step > 0, vx-min <= 0 <= vx-max, vy-step > 0 and vy-max >= 0\n");
     return 2;
   }
-  // Grid: 0 plus whole steps either side (so vx = 0 is always an entry).
-  const int below = static_cast<int>(std::floor(-vx_min / vx_step + 1e-9));
-  const int above = static_cast<int>(std::floor(vx_max / vx_step + 1e-9));
-  const int n = below + above + 1;
-  const int lateral = static_cast<int>(std::floor(vy_max / vy_step + 1e-9));  // rows each side of v_y = 0
+  // Grid: 0 plus whole steps either side (so vx = 0 is always an entry), or the explicit lists.
+  auto parse_list = [](const std::string& list, std::vector<double>& speeds) {
+    speeds.clear();
+    size_t at = 0;
+    while (at < list.size()) {
+      const size_t comma = std::min(list.find(',', at), list.size());
+      char* end = nullptr;
+      const std::string item = list.substr(at, comma - at);
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || end == nullptr || *end != '\0' || !(std::fabs(v) <= 2.0)) return false;
+      if (!speeds.empty() && !(v > speeds.back())) return false;
+      speeds.push_back(v);
+      at = comma + 1;
+    }
+    return !speeds.empty();
+  };
+  std::vector<double> grid, lateral_speeds;
+  if (!vx_list.empty()) {
+    if (!parse_list(vx_list, grid) || std::count(grid.begin(), grid.end(), 0.0) != 1) {
+      std::fprintf(stderr, "--vx-grid: increasing speeds within ±2 m/s, 0 among them\n");
+      return 2;
+    }
+  } else {
+    const int lo = static_cast<int>(std::floor(-vx_min / vx_step + 1e-9));
+    const int hi = static_cast<int>(std::floor(vx_max / vx_step + 1e-9));
+    for (int i = -lo; i <= hi; ++i) grid.push_back(i * vx_step);
+  }
+  if (!vy_list.empty()) {
+    if (!parse_list(vy_list, lateral_speeds) || !(lateral_speeds.front() > 0.0)) {
+      std::fprintf(stderr, "--vy-grid: increasing positive speeds\n");
+      return 2;
+    }
+  } else {
+    const int m = static_cast<int>(std::floor(vy_max / vy_step + 1e-9));
+    for (int j = 1; j <= m; ++j) lateral_speeds.push_back(j * vy_step);
+  }
+  const int below = static_cast<int>(std::count_if(grid.begin(), grid.end(), [](double v) { return v < 0.0; }));
+  const int n = static_cast<int>(grid.size());
+  const int lateral = static_cast<int>(lateral_speeds.size());  // rows each side of v_y = 0
   const int rows = 2 * lateral + 1;
   if (n * rows > gaits::kMaxGaitLibraryEntries) {
     std::fprintf(stderr, "%d x %d grid speeds exceed kMaxGaitLibraryEntries = %d\n", n, rows,
                  gaits::kMaxGaitLibraryEntries);
     return 2;
   }
-  std::vector<double> grid(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) grid[static_cast<size_t>(i)] = (i - below) * vx_step;
-  std::printf("%s model, %d x %d speeds: vx %+.3f .. %+.3f m/s step %.3f, vy ±%.3f step %.3f, %s Hessian, "
+  std::printf("%s model, %d x %d speeds: vx %+.3f .. %+.3f m/s, vy ±%.3f m/s, %s Hessian, "
               "max_iter %d%s\n",
-              model.c_str(), n, rows, grid.front(), grid.back(), vx_step, lateral * vy_step, vy_step,
+              model.c_str(), n, rows, grid.front(), grid.back(), lateral > 0 ? lateral_speeds.back() : 0.0,
               hessian_model_name(run.options.hessian), run.options.max_iter, cold ? ", every speed cold" : "");
   std::vector<GaitSolution> sol(static_cast<size_t>(n));
   std::vector<LibraryEntryReport> rep(static_cast<size_t>(n));
   const size_t z = static_cast<size_t>(below);
-  sol[z] = solve_entry(run, 0.0, nullptr, fallback, rep[z]);
+  if (seed_simple && run.kind == CassieModelKind::kFull) {
+    // v_x = v_y = 0 seeded by the simple model's solution on the full model's grid (as `gait-opt
+    // --seed-simple`, the full stepping table's solve: its optimum, 29.03, passes the checker; the
+    // cold one, 28.49, lands 0.064 m/s fast in x against 0.06).
+    GaitSettings st = run.settings;
+    st.vx_mps = st.vy_mps = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const GaitSolution seed = solve_gait(CassieModelKind::kSimple, st, run.options);
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.seconds += dt;
+    ++run.solves;
+    std::printf("  vx +0.000  seed: simple model on the full grid %-22s %5d it  %6.1f s\n", seed.status.c_str(),
+                seed.iterations, dt);
+    sol[z] = solve_entry(run, 0.0, seed.optimal ? &seed : nullptr, fallback, rep[z]);
+    rep[z].seconds += dt;
+    if (seed.optimal) rep[z].route = "seeded by the simple model on the full grid";
+  } else {
+    sol[z] = solve_entry(run, 0.0, nullptr, fallback, rep[z]);
+  }
   // Outward from 0, each direction warm from the nearest optimal solution towards 0.
-  for (int dir = 1; dir >= -1; dir -= 2) {
+  // Backwards first: the forward line's first step then has a secant too, through the first
+  // backward speed and 0 (walking backwards and forwards are one family through v_x = 0).
+  for (int dir = -1; dir <= 1; dir += 2) {
     const GaitSolution* neighbour = sol[z].optimal ? &sol[z] : nullptr;
+    // The optimal solution before `neighbour` on this line.
+    const GaitSolution* before = dir > 0 && below > 0 && sol[z - 1].optimal ? &sol[z - 1] : nullptr;
     for (int i = below + dir; i >= 0 && i < n; i += dir) {
       const size_t k = static_cast<size_t>(i);
-      sol[k] = solve_entry(run, grid[k], cold ? nullptr : neighbour, fallback, rep[k]);
-      if (sol[k].optimal) neighbour = &sol[k];
+      GaitSolution predicted;
+      const GaitSolution* start = neighbour;
+      if (predict && neighbour != nullptr && before != nullptr) {
+        predicted = secant(*before, *neighbour, (grid[k] - neighbour->vx_mps) / (neighbour->vx_mps - before->vx_mps));
+        start = &predicted;
+      }
+      sol[k] = solve_entry(run, grid[k], cold ? nullptr : start, fallback, rep[k]);
+      if (sol[k].optimal) {
+        before = neighbour;
+        neighbour = &sol[k];
+      }
     }
   }
   // The lateral rows: table[r][i] at v_y = (r − lateral) vy_step, v_x = grid[i]; row `lateral` is
@@ -271,9 +380,11 @@ int main(int argc, char** argv) {
   const size_t mid = static_cast<size_t>(lateral);
   table[mid] = sol;
   report[mid] = rep;
-  std::vector<int> order;  // v_x indices outward from v_x = 0, so the side neighbour is solved first
-  for (int i = below; i < n; ++i) order.push_back(i);
-  for (int i = below - 1; i >= 0; --i) order.push_back(i);
+  // v_x indices outward from v_x = 0, so the side neighbour is solved first; backwards first, as
+  // on the v_y = 0 row.
+  std::vector<int> order;
+  for (int i = below; i >= 0; --i) order.push_back(i);
+  for (int i = below + 1; i < n; ++i) order.push_back(i);
   for (int j = 1; j <= lateral; ++j) {
     const size_t up = mid + static_cast<size_t>(j), down = mid - static_cast<size_t>(j);
     const size_t in_up = up - 1, in_down = j == 1 ? mid : down + 1;  // the pair at the next smaller |v_y|
@@ -285,20 +396,50 @@ int main(int argc, char** argv) {
       LibraryEntryReport& r = report[up][k];
       std::vector<GaitSolution> pair;
       if (has_inner) {
-        pair = solve_pair_entry(run, grid[k], j * vy_step, &table[in_up][k], &table[in_down][k],
+        // The secant in v_y through the pair before the inner one (the v_y = 0 gait for both steps
+        // at j = 2), when that is solved too.
+        std::vector<GaitSolution> predicted;
+        const GaitSolution* inner_a = &table[in_up][k];
+        const GaitSolution* inner_b = &table[in_down][k];
+        std::string label;
+        // Better still, the secant along v_x through the two solved pairs before it in this row.
+        // (The first forward pair's through the first backward one and v_x = 0.)
+        const int side2_index = i > below ? i - 2 : i + 2;
+        const bool has_side2 = side2_index >= 0 && side2_index < n;
+        const size_t side2 = static_cast<size_t>(has_side2 ? side2_index : 0);
+        if (predict && has_side && has_side2 && table[up][side2].optimal && table[down][side2].optimal) {
+          const double ratio = (grid[k] - grid[side]) / (grid[side] - grid[side2]);
+          predicted = {secant(table[up][side2], table[up][side], ratio),
+                       secant(table[down][side2], table[down][side], ratio)};
+          inner_a = &predicted[0];
+          inner_b = &predicted[1];
+          label = "secant in vx from " + fmt("%+.3f", grid[side2]) + ", " + fmt("%+.3f", grid[side]);
+        } else if (predict && j >= 2) {
+          const size_t up2 = in_up - 1, down2 = j == 2 ? mid : in_down + 1;
+          const double v1 = lateral_speeds[static_cast<size_t>(j - 2)];
+          const double v0 = j == 2 ? 0.0 : lateral_speeds[static_cast<size_t>(j - 3)];
+          const double ratio = (lateral_speeds[static_cast<size_t>(j - 1)] - v1) / (v1 - v0);
+          if (table[up2][k].optimal && table[down2][k].optimal) {
+            predicted = {secant(table[up2][k], *inner_a, ratio), secant(table[down2][k], *inner_b, ratio)};
+            inner_a = &predicted[0];
+            inner_b = &predicted[1];
+            label = "secant in vy from " + fmt("%.3f", v0) + ", " + fmt("%.3f", v1);
+          }
+        }
+        pair = solve_pair_entry(run, grid[k], lateral_speeds[static_cast<size_t>(j - 1)], inner_a, inner_b,
                                 has_side && fallback ? &table[up][side] : nullptr,
-                                has_side && fallback ? &table[down][side] : nullptr, r);
+                                has_side && fallback ? &table[down][side] : nullptr, r, label);
       } else {
         r.seconds = 0;
-        pair = solve_pair_at(run, grid[k], j * vy_step, nullptr, nullptr, "cold", r.seconds);
+        pair = solve_pair_at(run, grid[k], lateral_speeds[static_cast<size_t>(j - 1)], nullptr, nullptr, "cold", r.seconds);
         r.route = "pair, cold";
       }
       table[up][k] = pair[0];
       table[down][k] = pair[1];
       r.vx_mps = grid[k];
-      r.vy_mps = j * vy_step;
+      r.vy_mps = lateral_speeds[static_cast<size_t>(j - 1)];
       report[down][k] = r;
-      report[down][k].vy_mps = -j * vy_step;
+      report[down][k].vy_mps = -lateral_speeds[static_cast<size_t>(j - 1)];
       report[down][k].route += " (step B)";
     }
   }
@@ -327,7 +468,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (dry_run) return 0;
-  if (!write_gait_library(flat, flat_report, n, command, out, static_cast<int>(mid * sol.size() + z),
+  if (symbol.empty()) symbol = run.kind == CassieModelKind::kFull ? "kGaitLibraryFull" : "kGaitLibrarySimple";
+  if (!write_gait_library(flat, flat_report, n, command, out, symbol, static_cast<int>(mid * sol.size() + z),
                           stepping_symbol)) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       "          [--seed-simple] [--quiet]\n"
       "          [--check] [--max-iter N] [--ds N] [--ss N] [--lift UNLOAD_N MU] [--rank]\n"
       "          [--swing-spring-accel RAD_PER_S2] [--rate-weight W]\n"
-      "          [--no-touchdown] [--no-envelope] [--no-damping]\n"
+      "          [--no-touchdown] [--no-envelope] [--no-damping] [--impact-friction]\n"
       "          [--table FILE --symbol NAME]\n";
   // The model first: the other options override its default settings.
   static const char* const kModels[] = {"simple", "full", nullptr};
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
     else if (args.is("--no-touchdown")) settings.touchdown_bounds = false;
     else if (args.is("--no-envelope")) settings.torque_speed_envelope = false;
     else if (args.is("--no-damping")) settings.joint_damping = false;
+    else if (args.is("--impact-friction")) settings.impact_friction = true;
     else args.unknown();
   }
   if (!args.ok()) {
@@ -117,9 +118,9 @@ int main(int argc, char** argv) {
     }
     const std::string which = steps.size() > 1 ? (k == 0 ? " step A" : " step B") : "";
     std::printf("%s model%s: %s, %d iterations, cost %.9g, max violation %.3g, IPOPT %.3f s, evaluation %.3f s, "
-                "total %.3f s, vy %+.3f, T_ds %.4f s, solution %016llx\n",
+                "total %.3f s, vy %+.3f, T_ds %.4f s, step width %.4f m, solution %016llx\n",
                 model.c_str(), which.c_str(), g.status.c_str(), g.iterations, g.cost, g.max_violation,
-                g.ipopt_seconds, g.eval_seconds, g.total_seconds, g.vy_mps, g.ds_duration_s, fingerprint);
+                g.ipopt_seconds, g.eval_seconds, g.total_seconds, g.vy_mps, g.ds_duration_s, g.step_width_m, fingerprint);
   }
   const GaitSolution& s = steps.front();
   if (!table.empty()) {

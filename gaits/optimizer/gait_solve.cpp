@@ -110,4 +110,25 @@ GaitSolution solve_gait(CassieModelKind kind, const GaitSettings& settings, cons
   return solve_gait_steps(kind, one, options, {warm}).front();
 }
 
+GaitSolution secant_prediction(const GaitSolution& a, const GaitSolution& b, double r) {
+  GaitSolution p = b;
+  if (a.z.size() != b.z.size() || a.row_mult.size() != b.row_mult.size() ||
+      a.bound_lo_mult.size() != b.bound_lo_mult.size() || a.bound_hi_mult.size() != b.bound_hi_mult.size() ||
+      a.close_row_mult.size() != b.close_row_mult.size()) {
+    return p;
+  }
+  auto extrapolate = [r](const std::vector<double>& va, std::vector<double>& vb, bool nonnegative) {
+    for (size_t i = 0; i < vb.size(); ++i) {
+      vb[i] += r * (vb[i] - va[i]);
+      if (nonnegative && vb[i] < 0.0) vb[i] = 0.0;
+    }
+  };
+  extrapolate(a.z, p.z, false);
+  extrapolate(a.bound_lo_mult, p.bound_lo_mult, true);
+  extrapolate(a.bound_hi_mult, p.bound_hi_mult, true);
+  extrapolate(a.row_mult, p.row_mult, false);
+  extrapolate(a.close_row_mult, p.close_row_mult, false);
+  return p;
+}
+
 }  // namespace gaits::opt

@@ -32,4 +32,10 @@ std::vector<GaitSolution> solve_gait_steps(CassieModelKind kind, const GaitSetti
 GaitSolution solve_gait(CassieModelKind kind, const GaitSettings& settings, const SolverOptions& options,
                         const GaitSolution* warm = nullptr);
 
+// The secant predictor of a continuation along a line of speeds (the library's warm start,
+// docs/gaits.md): from the solutions a, b at two speeds, the point at the next speed,
+// b + r (b − a) with r = (v − v_b) / (v_b − v_a), primal and dual (the bound multipliers kept ≥ 0).
+// Both must have one layout (one model and grid); otherwise b itself.
+GaitSolution secant_prediction(const GaitSolution& a, const GaitSolution& b, double r);
+
 }  // namespace gaits::opt

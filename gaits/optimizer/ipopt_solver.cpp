@@ -263,6 +263,7 @@ SolveResult solve_with_ipopt(BlockNlp& nlp, const SolverOptions& o, const SolveR
   // rows hold to the tolerance, bounds to 1e-8 relative (max_violation measures exactly this).
   opt.SetStringValue("honor_original_bounds", "no");
   if (!o.output_file.empty()) opt.SetStringValue("output_file", o.output_file);
+  if (o.max_cpu_time_s > 0.0) opt.SetNumericValue("max_cpu_time", o.max_cpu_time_s);
   if (o.acceptable_tol > 0.0) {
     opt.SetNumericValue("acceptable_tol", o.acceptable_tol);
     opt.SetNumericValue("acceptable_constr_viol_tol", o.constr_viol_tol);

@@ -70,6 +70,8 @@ struct SolverOptions {
   int polish_acceptable_iter = 10;
   // The most Gauss-Newton iterations before the exact-Hessian finish (gait_solve.hpp).
   int max_gauss_newton_iter = 100;
+  // IPOPT's max_cpu_time per call [s] (0: none): make bench-gaits bounds its slowest rows with it.
+  double max_cpu_time_s = 0.0;
 };
 
 struct SolveResult {

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <ctime>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gaits/optimizer/gait_solve.hpp"
 #include "hal/posix/cli_args.hpp"
@@ -56,8 +58,11 @@ int main(int argc, char** argv) {
   }
   SolverOptions options;
   options.print_level = 0;
-  // The full model's L-BFGS cold solve took 1343 iterations at 31ecb93 (docs/gaits.md).
+  // The full model's L-BFGS cold solve took 1343 iterations at 31ecb93 (docs/gaits.md), and did not
+  // finish in 15 min on the shared machine with issue 19's constraints: every row stops after 600 s
+  // of CPU in IPOPT (the row then says Maximum_CpuTime_Exceeded), so that the table completes.
   options.max_iter = 3000;
+  options.max_cpu_time_s = 600.0;
   const GaitSettings simple_settings = default_gait_settings(CassieModelKind::kSimple);
   const GaitSettings full_settings = default_gait_settings(CassieModelKind::kFull);
   // The exact Hessian only for the simple model: on the full model the cold solve took 246
@@ -116,7 +121,45 @@ int main(int argc, char** argv) {
     add(row(c.label, kPaper[c.kind == CassieModelKind::kFull ? 1 : 0], s, total_s, iterations) + cpu + "\n");
     if (!c.seeded && c.hessian == SolverOptions{}.hessian) cold_ok = cold_ok && s.optimal;
   }
-  add("# goals (issue 6): simple <= 1 s, full <= 10 s total\n");
+  // Warm-started full-model library entries, as gait-library --predict --warm-duals 1e-2 1e-2
+  // solves them (backwards first): v_x −0.15 warm from the cold v_x = 0 solve (primal and dual),
+  // then 0.2, 0.4, 0.6, each from the secant through the two solved before it (−0.15 and 0 for
+  // 0.2); the mean is over those four entries.
+  {
+    SolverOptions o = options;
+    o.warm_start_duals = true;
+    o.warm_mu_init = o.warm_bound_push = 1e-2;
+    GaitSettings st = full_settings;
+    std::vector<GaitSolution> line = {solve_gait(CassieModelKind::kFull, st, o)};
+    double sum_s = 0.0;
+    int sum_it = 0, entries = 0;
+    std::string detail;
+    bool ok = line.back().optimal;
+    for (double vx : {-0.15, 0.2, 0.4, 0.6}) {
+      st.vx_mps = vx;
+      GaitSolution start = line.back();
+      if (line.size() >= 2) {
+        const GaitSolution& pa = line[line.size() - 2];
+        const GaitSolution& pb = line.back();
+        start = secant_prediction(pa, pb, (vx - pb.vx_mps) / (pb.vx_mps - pa.vx_mps));
+      }
+      line.push_back(solve_gait(CassieModelKind::kFull, st, o, &start));
+      if (vx < 0.0) std::swap(line[0], line[1]);  // the line in increasing v_x: −0.15, 0
+      const GaitSolution& g = vx < 0.0 ? line[0] : line.back();
+      ok = ok && g.optimal;
+      sum_s += g.total_seconds;
+      sum_it += g.iterations;
+      ++entries;
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%+.2f: %d it %.2f s", detail.empty() ? "" : ", ", vx, g.iterations, g.total_seconds);
+      detail += b;
+    }
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "# full, warm library entries (continuation from v_x = 0): mean %.1f it, %.2f s per entry (%s)%s\n",
+                  static_cast<double>(sum_it) / entries, sum_s / entries, detail.c_str(), ok ? "" : ", NOT all optimal");
+    add(buf);
+  }
+  add("# goals (issue 6, 19): simple <= 1 s, full <= 7 s total; a warm full library entry <= 3 s on average\n");
   if (std::FILE* f = std::fopen(out.c_str(), "w")) {
     std::fputs(report.c_str(), f);
     std::fclose(f);

@@ -81,30 +81,6 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-// The secant predictor of the continuation along a grid line: from the solutions a, b at two
-// speeds, the point at the next speed, b + r (b − a) with r = (v − v_b) / (v_b − v_a), primal and
-// dual (the bound multipliers kept ≥ 0). Both must have the same layout (one model and grid, both
-// one-step or both pairs); otherwise b itself.
-GaitSolution secant(const GaitSolution& a, const GaitSolution& b, double r) {
-  GaitSolution p = b;
-  auto extrapolate = [r](const std::vector<double>& va, std::vector<double>& vb, bool nonnegative) {
-    for (size_t i = 0; i < vb.size(); ++i) {
-      vb[i] += r * (vb[i] - va[i]);
-      if (nonnegative && vb[i] < 0.0) vb[i] = 0.0;
-    }
-  };
-  if (a.z.size() != b.z.size() || a.row_mult.size() != b.row_mult.size() ||
-      a.bound_lo_mult.size() != b.bound_lo_mult.size() || a.close_row_mult.size() != b.close_row_mult.size()) {
-    return p;
-  }
-  extrapolate(a.z, p.z, false);
-  extrapolate(a.bound_lo_mult, p.bound_lo_mult, true);
-  extrapolate(a.bound_hi_mult, p.bound_hi_mult, true);
-  extrapolate(a.row_mult, p.row_mult, false);
-  extrapolate(a.close_row_mult, p.close_row_mult, false);
-  return p;
-}
-
 // Solves grid speed vx from its solved neighbour with the fallbacks of the file comment.
 GaitSolution solve_entry(Run& run, double vx, const GaitSolution* neighbour, bool fallback, LibraryEntryReport& rep) {
   rep.vx_mps = vx;
@@ -198,6 +174,7 @@ int main(int argc, char** argv) {
   double rate_weight = -1.0;  // < 0: the model's default (GaitSettings::base_rate_weight)
   bool fallback = true, cold = false, dry_run = false, predict = false, impact_friction = false,
        seed_simple = false;
+  double landing_tube = 1.0;       // GaitSettings::output_tube_landing_scale
   double touchdown_margin = -1.0;  // < 0: the model's default (GaitSettings::touchdown_node_margin_mps)
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
@@ -245,6 +222,7 @@ int main(int argc, char** argv) {
     else if (args.is("--impact-friction")) impact_friction = true;
     else if (args.is("--seed-simple")) seed_simple = true;
     else if (args.is("--touchdown-margin")) args.take_double(0.0, 0.05, &touchdown_margin);
+    else if (args.is("--landing-tube")) args.take_double(1e-3, 1.0, &landing_tube);
     else if (args.is("--acceptable-iter")) args.take_int(1, 1000, &run.options.polish_acceptable_iter);
     else if (args.is("--gauss-newton-cap")) args.take_int(1, 100000, &run.options.max_gauss_newton_iter);
     else if (args.is("--hessian")) {
@@ -274,6 +252,7 @@ int main(int argc, char** argv) {
   if (rate_weight >= 0.0) run.settings.base_rate_weight = rate_weight;
   if (impact_friction) run.settings.impact_friction = true;
   if (touchdown_margin >= 0.0) run.settings.touchdown_node_margin_mps = touchdown_margin;
+  run.settings.output_tube_landing_scale = landing_tube;
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0) || !(vy_step > 0) ||
       !(vy_max >= 0)) {
     std::fprintf(stderr, "need vx-step > 0, vx-min <= 0 <= vx-max, vy-step > 0 and vy-max >= 0\n");
@@ -362,7 +341,7 @@ int main(int argc, char** argv) {
       GaitSolution predicted;
       const GaitSolution* start = neighbour;
       if (predict && neighbour != nullptr && before != nullptr) {
-        predicted = secant(*before, *neighbour, (grid[k] - neighbour->vx_mps) / (neighbour->vx_mps - before->vx_mps));
+        predicted = secant_prediction(*before, *neighbour, (grid[k] - neighbour->vx_mps) / (neighbour->vx_mps - before->vx_mps));
         start = &predicted;
       }
       sol[k] = solve_entry(run, grid[k], cold ? nullptr : start, fallback, rep[k]);
@@ -409,8 +388,8 @@ int main(int argc, char** argv) {
         const size_t side2 = static_cast<size_t>(has_side2 ? side2_index : 0);
         if (predict && has_side && has_side2 && table[up][side2].optimal && table[down][side2].optimal) {
           const double ratio = (grid[k] - grid[side]) / (grid[side] - grid[side2]);
-          predicted = {secant(table[up][side2], table[up][side], ratio),
-                       secant(table[down][side2], table[down][side], ratio)};
+          predicted = {secant_prediction(table[up][side2], table[up][side], ratio),
+                       secant_prediction(table[down][side2], table[down][side], ratio)};
           inner_a = &predicted[0];
           inner_b = &predicted[1];
           label = "secant in vx from " + fmt("%+.3f", grid[side2]) + ", " + fmt("%+.3f", grid[side]);
@@ -420,7 +399,7 @@ int main(int argc, char** argv) {
           const double v0 = j == 2 ? 0.0 : lateral_speeds[static_cast<size_t>(j - 3)];
           const double ratio = (lateral_speeds[static_cast<size_t>(j - 1)] - v1) / (v1 - v0);
           if (table[up2][k].optimal && table[down2][k].optimal) {
-            predicted = {secant(table[up2][k], *inner_a, ratio), secant(table[down2][k], *inner_b, ratio)};
+            predicted = {secant_prediction(table[up2][k], *inner_a, ratio), secant_prediction(table[down2][k], *inner_b, ratio)};
             inner_a = &predicted[0];
             inner_b = &predicted[1];
             label = "secant in vy from " + fmt("%.3f", v0) + ", " + fmt("%.3f", v1);

@@ -228,7 +228,9 @@ define link_target_image
 	@mv $@.unchecked $@
 endef
 
-$(TARGET_ELF): $(TARGET_OBJS) $(TARGET_LD_SCRIPT) tools/check_no_heap.sh
+# The list file relinks the image when its sources change without a newer object (GAIT_LIBRARY).
+$(call write_list,target_srcs,$(TARGET_SRCS))
+$(TARGET_ELF): $(TARGET_OBJS) $(TARGET_LD_SCRIPT) tools/check_no_heap.sh $(call list_file,target_srcs)
 	$(call link_target_image,$(TARGET_OBJS))
 
 # Negative tests of the heap check: each of these images must be rejected by it. They link with

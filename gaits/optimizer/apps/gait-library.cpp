@@ -175,6 +175,7 @@ int main(int argc, char** argv) {
   bool fallback = true, cold = false, dry_run = false, predict = false, impact_friction = false,
        seed_simple = false;
   double landing_tube = 1.0;       // GaitSettings::output_tube_landing_scale
+  double lift_unload_N = 0.0, lift_mu = -1.0;  // GaitSettings::lift_unload_N, lift_friction_mu (< 0: μ)
   double touchdown_margin = -1.0;  // < 0: the model's default (GaitSettings::touchdown_node_margin_mps)
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
   Run run{CassieModelKind::kSimple, GaitSettings{}, SolverOptions{}};
@@ -223,6 +224,9 @@ int main(int argc, char** argv) {
     else if (args.is("--seed-simple")) seed_simple = true;
     else if (args.is("--touchdown-margin")) args.take_double(0.0, 0.05, &touchdown_margin);
     else if (args.is("--landing-tube")) args.take_double(1e-3, 1.0, &landing_tube);
+    else if (args.is("--lift")) {
+      if (args.take_double(0.0, 2000.0, &lift_unload_N)) args.take_double(0.0, 5.0, &lift_mu);
+    }
     else if (args.is("--acceptable-iter")) args.take_int(1, 1000, &run.options.polish_acceptable_iter);
     else if (args.is("--gauss-newton-cap")) args.take_int(1, 100000, &run.options.max_gauss_newton_iter);
     else if (args.is("--hessian")) {
@@ -253,6 +257,8 @@ int main(int argc, char** argv) {
   if (impact_friction) run.settings.impact_friction = true;
   if (touchdown_margin >= 0.0) run.settings.touchdown_node_margin_mps = touchdown_margin;
   run.settings.output_tube_landing_scale = landing_tube;
+  run.settings.lift_unload_N = lift_unload_N;
+  if (lift_mu >= 0.0) run.settings.lift_friction_mu = lift_mu;
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0) || !(vy_step > 0) ||
       !(vy_max >= 0)) {
     std::fprintf(stderr, "need vx-step > 0, vx-min <= 0 <= vx-max, vy-step > 0 and vy-max >= 0\n");

@@ -1,9 +1,20 @@
-// gait-library: solve the periodic step on a grid of forward and lateral speeds and bake the
-// firmware's gait library (gaits/gait_library_table.cpp, gaits/gait_library.hpp).
+// gait-library: solve the periodic step on a grid of forward and lateral speeds and bake one of the
+// firmware's gait libraries (gaits/gait_library_{simple,full}_table.cpp, gaits/gait_library.hpp).
 //   build/host/gait-library [--model simple|full] [--vx-min 0] [--vx-max 0.6] [--vx-step 0.2]
-//                           [--vy-max 0.1] [--vy-step 0.1] [--rate-weight W]
-//                           [--out gaits/gait_library_table.cpp] [--max-iter 3000] [--ds N] [--ss N] [--no-fallback]
-//                           [--cold] [--dry-run] [--verbose] [--stepping-table FILE SYMBOL]
+//                           [--vy-max 0.1] [--vy-step 0.1] [--vx-grid V,V,...] [--vy-grid V,...]
+//                           [--rate-weight W] [--out FILE] [--symbol NAME] [--max-iter 3000] [--ds N]
+//                           [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]
+//                           [--predict] [--warm-duals MU PUSH] [--acceptable-iter N]
+//                           [--gauss-newton-cap N] [--seed-simple] [--impact-friction]
+//                           [--touchdown-margin M] [--landing-tube S] [--lift UNLOAD_N MU]
+//                           [--stepping-table FILE SYMBOL]
+// --vx-grid / --vy-grid give the grid explicitly (v_x with 0 among them; the positive v_y). --predict
+// starts each speed from the secant through the two solved before it on its grid line
+// (secant_prediction), --warm-duals with their multipliers too (IPOPT's warm_start_init_point with
+// barrier MU and bound pushes PUSH): docs/gaits.md, "Warm starts". --seed-simple solves v_x = 0 of
+// the full model from the simple model's solution on the full grid. The settings options are
+// GaitSettings' (gait_problem.hpp); --symbol names the library (default kGaitLibraryFull or
+// kGaitLibrarySimple by --model).
 //
 // The v_y = 0 row first: vx = 0 is solved from the cold (standing) guess; the row is then walked
 // outward in both directions, each speed warm-started from its solved neighbour. Then the lateral
@@ -186,10 +197,11 @@ int main(int argc, char** argv) {
   std::string command = "build/host/gait-library";
   const char* const kUsage =
       "usage: gait-library [--model simple|full] [--vx-min V] [--vx-max V] [--vx-step V] [--vy-max V] [--vy-step V]\n"
-      "          [--rate-weight W] [--out FILE]\n"
+      "          [--vx-grid V,V,...] [--vy-grid V,...] [--rate-weight W] [--out FILE] [--symbol NAME]\n"
       "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
-      "          [--hessian lbfgs|exact|gauss-newton]\n"
-      "          [--stepping-table FILE SYMBOL]\n";
+      "          [--hessian lbfgs|exact|gauss-newton] [--predict] [--warm-duals MU PUSH] [--acceptable-iter N]\n"
+      "          [--gauss-newton-cap N] [--seed-simple] [--impact-friction] [--touchdown-margin M]\n"
+      "          [--landing-tube S] [--lift UNLOAD_N MU] [--stepping-table FILE SYMBOL]\n";
   // Ranges: speeds within ±2 m/s, grid steps of at least 0.01 m/s (at most 401 × 101 entries),
   // grids that fit in memory; a typo is an error, never a huge or negative grid.
   cli::Args args(argc, argv);

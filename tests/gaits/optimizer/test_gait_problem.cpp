@@ -134,6 +134,94 @@ TEST(GaitProblemPair, ExtractsAndWarmStartsEachStepFromItsOwnBlock) {
   }
 }
 
+// Lateral foot placement: the opening step (A, v_y > 0) may land its foot wider by the lateral
+// offset, so only its step-width row's upper bound moves out, by 2 v_y (T_ss + T_ds,hi); the
+// closing step (B) keeps the one-step band [lo, hi].
+TEST(GaitProblemPair, OnlyTheOpeningStepWidthBoundMovesOutByTheLateralOffset) {
+  test_support::ScopedAllowEigenHeap allow;
+  using Problem = GaitProblem<CassieModelKind::kSimple>;
+  const GaitSettings st = small_grid(kVy_mps);
+  Problem one(small_grid(0.0));
+  Problem pair(st);
+  // The step-width row: the last "ds start" row from the step's first row on.
+  auto width_row = [](const gaits::opt::BlockNlp& nlp, int from) {
+    auto is_start = [&nlp](int r) { return nlp.row_label[static_cast<size_t>(r)].rfind("ds start[", 0) == 0; };
+    int r = from;
+    while (r < nlp.num_rows && !is_start(r)) ++r;
+    while (r + 1 < nlp.num_rows && is_start(r + 1)) ++r;
+    return r;
+  };
+  const int w1 = width_row(one.nlp(), one.steps[0].first_row);
+  const int wa = width_row(pair.nlp(), pair.steps[0].first_row);
+  const int wb = width_row(pair.nlp(), pair.steps[1].first_row);
+  CHECK(wa < pair.steps[1].first_row && wb < pair.steps[1].first_row + pair.steps[1].num_rows);
+  STRCMP_EQUAL(one.nlp().row_label[static_cast<size_t>(w1)].c_str(), pair.nlp().row_label[static_cast<size_t>(wb)].c_str());
+  DOUBLES_EQUAL(st.step_width_lo_m, one.nlp().g_lo[static_cast<size_t>(w1)], 0.0);
+  DOUBLES_EQUAL(st.step_width_hi_m, one.nlp().g_hi[static_cast<size_t>(w1)], 0.0);
+  DOUBLES_EQUAL(st.step_width_lo_m, pair.nlp().g_lo[static_cast<size_t>(wa)], 0.0);
+  DOUBLES_EQUAL(st.step_width_hi_m + 2.0 * kVy_mps * (st.ss_duration_s + st.ds_duration_hi_s),
+                pair.nlp().g_hi[static_cast<size_t>(wa)], 1e-15);
+  DOUBLES_EQUAL(st.step_width_lo_m, pair.nlp().g_lo[static_cast<size_t>(wb)], 0.0);
+  DOUBLES_EQUAL(st.step_width_hi_m, pair.nlp().g_hi[static_cast<size_t>(wb)], 0.0);
+}
+
+// The dual warm start: a one-step solution's multipliers (its step's variables and rows, and its
+// closure's rows) fill each step of a pair in that step's own blocks; the pair's gauge starts at 0;
+// a source without multipliers (or of another layout) gives no dual warm start at all.
+TEST(GaitProblemPair, WarmsEachStepsMultipliersFromItsOwnRows) {
+  test_support::ScopedAllowEigenHeap allow;
+  using Problem = GaitProblem<CassieModelKind::kSimple>;
+  Problem one(small_grid(0.0));
+  Problem pair(small_grid(kVy_mps));
+  const gaits::opt::BlockNlp& n1 = one.nlp();
+  gaits::opt::SolveResult r;
+  for (int i = 0; i < n1.num_vars; ++i) {
+    r.bound_lo_mult.push_back(1.0 + i);
+    r.bound_hi_mult.push_back(0.5 * i);
+  }
+  for (int i = 0; i < n1.num_rows; ++i) r.row_mult.push_back(-1.0 - i);
+  gaits::opt::GaitSolution s;
+  std::vector<double> z(n1.x0);
+  one.extract(z, s, 0);
+  one.extract_multipliers(r, s, 0);
+  const gaits::opt::StepVars& S1 = one.steps[0];
+  LONGS_EQUAL(S1.num_vars, static_cast<long>(s.bound_lo_mult.size()));
+  LONGS_EQUAL(S1.num_rows, static_cast<long>(s.row_mult.size()));
+  LONGS_EQUAL(S1.close_num_rows, static_cast<long>(s.close_row_mult.size()));
+  LONGS_EQUAL(n1.num_rows, S1.num_rows + S1.close_num_rows);  // every row is a step's or its closure's
+
+  gaits::opt::SolveResult duals;
+  CHECK(pair.warm_start_multipliers({&s, &s}, duals));
+  const gaits::opt::BlockNlp& n2 = pair.nlp();
+  LONGS_EQUAL(n2.num_rows, static_cast<long>(duals.row_mult.size()));
+  for (int step = 0; step < 2; ++step) {
+    const gaits::opt::StepVars& S = pair.steps[static_cast<size_t>(step)];
+    LONGS_EQUAL(S1.num_rows, S.num_rows);
+    LONGS_EQUAL(S1.close_num_rows, S.close_num_rows);
+    for (int i = 0; i < S.num_vars; ++i) {
+      DOUBLES_EQUAL(r.bound_lo_mult[static_cast<size_t>(S1.first_var + i)],
+                    duals.bound_lo_mult[static_cast<size_t>(S.first_var + i)], 0.0);
+      DOUBLES_EQUAL(r.bound_hi_mult[static_cast<size_t>(S1.first_var + i)],
+                    duals.bound_hi_mult[static_cast<size_t>(S.first_var + i)], 0.0);
+    }
+    for (int i = 0; i < S.num_rows; ++i) {
+      DOUBLES_EQUAL(r.row_mult[static_cast<size_t>(S1.first_row + i)], duals.row_mult[static_cast<size_t>(S.first_row + i)],
+                    0.0);
+    }
+    for (int i = 0; i < S.close_num_rows; ++i) {
+      DOUBLES_EQUAL(r.row_mult[static_cast<size_t>(S1.close_first_row + i)],
+                    duals.row_mult[static_cast<size_t>(S.close_first_row + i)], 0.0);
+    }
+  }
+  DOUBLES_EQUAL(0.0, duals.row_mult[static_cast<size_t>(first_row(n2, "pair gauge"))], 0.0);
+  gaits::opt::GaitSolution primal_only = s;
+  primal_only.row_mult.clear();
+  gaits::opt::SolveResult none;
+  CHECK_FALSE(pair.warm_start_multipliers({&s, &primal_only}, none));
+  CHECK_FALSE(pair.warm_start_multipliers({&s}, none));
+  CHECK(none.row_mult.empty());
+}
+
 // LICQ by construction: rows that say what others already say make the active constraints'
 // gradients dependent at every point where they hold, and IPOPT's last iterations then crawl on
 // the multipliers' freedom (measured: 48 → 36 iterations on the simple model, full 52–78 → 39–46,

@@ -56,6 +56,10 @@ std::string GaitSettings::hash() const {
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " vy %.17g lateral placement", vy_mps);
   }
+  if (lift_zmp_scale != 1.0) {  // appended so older hashes stay valid
+    const size_t used = std::strlen(buf);
+    std::snprintf(buf + used, sizeof buf - used, " lift zmp %.17g", lift_zmp_scale);
+  }
   if (impact_friction) {  // appended so older hashes stay valid
     const size_t used = std::strlen(buf);
     std::snprintf(buf + used, sizeof buf - used, " impact friction");

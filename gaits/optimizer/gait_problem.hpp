@@ -79,6 +79,8 @@ struct GaitSettings {
   // ringing it excites unchanged (docs/gaits.md), hence not the default.
   double lift_unload_N = 0.0;
   double lift_friction_mu = 0.6;
+  // The lifting (right) sole's ZMP band in DS as a fraction of the half sole (1: the whole sole).
+  double lift_zmp_scale = 1.0;
   double torsion_arm_m = 0.04;      // |M_z| ≤ 0.04 m · f_z (conservative; a quarter sole length)
   double min_clearance_mid_m = 0.10;    // swing sole height at mid-step (facts: ≥ 0.12 at N/2 for walking)
   double min_clearance_quarter_m = 0.04;  // facts: ≥ 0.04 at N/4 and 3N/4

@@ -228,11 +228,12 @@ void GaitProblem<kKind>::build() {
   };
   // Friction pyramid, ZMP and torsion rows of one stance foot (λ rows f..f+4), all ≤ 0.
   const double half_sole = half_sole_length_m();
-  auto friction = [&](const NodeVars& v, int foot_row, double mu, const std::string& where) {
+  auto friction = [&](const NodeVars& v, int foot_row, double mu, const std::string& where, double zmp_scale = 1.0) {
     const int r = n.add_rows(8, -kInf, 0.0, "friction " + where, 1.0 / kForceScale);
+    const double arm = zmp_scale * half_sole;
     // columns: fx fy fz Mpitch Myaw
     std::vector<double> a = {1, 0, -mu, 0, 0,  -1, 0, -mu, 0, 0,  0, 1, -mu, 0, 0,  0, -1, -mu, 0, 0,
-                             0, 0, -half_sole, 1, 0,  0, 0, -half_sole, -1, 0,
+                             0, 0, -arm, 1, 0,  0, 0, -arm, -1, 0,
                              0, 0, -st.torsion_arm_m, 0, 1,  0, 0, -st.torsion_arm_m, 0, -1};
     n.add_block(std::make_unique<LinearBlock>(range(v.lambda + foot_row, 5), range(r, 8), std::move(a)));
   };
@@ -425,7 +426,7 @@ void GaitProblem<kKind>::build() {
                 k_label);
       n.x_lo[v.lambda + 7] = std::max(n.x_lo[v.lambda + 7], st.lift_unload_N * (1.0 - s));
       if (k < st.ds_intervals) {
-        friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right");
+        friction(v, 5, st.lift_friction_mu, "ds " + k_label + " right", st.lift_zmp_scale);
       } else {
         // Lift (DS end): the trailing (right) sole's whole wrench is zero, not only its f_z, and it
         // has no friction rows. With f_z = 0 its friction, ZMP and torsion rows would say the same

@@ -6,7 +6,7 @@
 //                           [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]
 //                           [--predict] [--warm-duals MU PUSH] [--acceptable-iter N]
 //                           [--gauss-newton-cap N] [--seed-simple] [--impact-friction]
-//                           [--touchdown-margin M] [--landing-tube S] [--lift UNLOAD_N MU]
+//                           [--touchdown-margin M] [--landing-tube S] [--lift UNLOAD_N MU] [--lift-zmp S]
 //                           [--stepping-table FILE SYMBOL]
 // --vx-grid / --vy-grid give the grid explicitly (v_x with 0 among them; the positive v_y). --predict
 // starts each speed from the secant through the two solved before it on its grid line
@@ -186,6 +186,7 @@ int main(int argc, char** argv) {
   bool fallback = true, cold = false, dry_run = false, predict = false, impact_friction = false,
        seed_simple = false;
   double landing_tube = 1.0;       // GaitSettings::output_tube_landing_scale
+  double lift_zmp = 1.0;           // GaitSettings::lift_zmp_scale
   double lift_unload_N = 0.0, lift_mu = -1.0;  // GaitSettings::lift_unload_N, lift_friction_mu (< 0: μ)
   double touchdown_margin = -1.0;  // < 0: the model's default (GaitSettings::touchdown_node_margin_mps)
   int ds_intervals = 0, ss_intervals = 0;  // 0: the model's default settings
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
       "          [--max-iter N] [--ds N] [--ss N] [--no-fallback] [--cold] [--dry-run] [--verbose]\n"
       "          [--hessian lbfgs|exact|gauss-newton] [--predict] [--warm-duals MU PUSH] [--acceptable-iter N]\n"
       "          [--gauss-newton-cap N] [--seed-simple] [--impact-friction] [--touchdown-margin M]\n"
-      "          [--landing-tube S] [--lift UNLOAD_N MU] [--stepping-table FILE SYMBOL]\n";
+      "          [--landing-tube S] [--lift UNLOAD_N MU] [--lift-zmp S] [--stepping-table FILE SYMBOL]\n";
   // Ranges: speeds within ±2 m/s, grid steps of at least 0.01 m/s (at most 401 × 101 entries),
   // grids that fit in memory; a typo is an error, never a huge or negative grid.
   cli::Args args(argc, argv);
@@ -236,6 +237,7 @@ int main(int argc, char** argv) {
     else if (args.is("--seed-simple")) seed_simple = true;
     else if (args.is("--touchdown-margin")) args.take_double(0.0, 0.05, &touchdown_margin);
     else if (args.is("--landing-tube")) args.take_double(1e-3, 1.0, &landing_tube);
+    else if (args.is("--lift-zmp")) args.take_double(0.0, 1.0, &lift_zmp);
     else if (args.is("--lift")) {
       if (args.take_double(0.0, 2000.0, &lift_unload_N)) args.take_double(0.0, 5.0, &lift_mu);
     }
@@ -269,6 +271,7 @@ int main(int argc, char** argv) {
   if (impact_friction) run.settings.impact_friction = true;
   if (touchdown_margin >= 0.0) run.settings.touchdown_node_margin_mps = touchdown_margin;
   run.settings.output_tube_landing_scale = landing_tube;
+  run.settings.lift_zmp_scale = lift_zmp;
   run.settings.lift_unload_N = lift_unload_N;
   if (lift_mu >= 0.0) run.settings.lift_friction_mu = lift_mu;
   if (!(vx_step > 0) || !(vx_max >= vx_min) || !(vx_min <= 0) || !(vx_max >= 0) || !(vy_step > 0) ||

@@ -12,8 +12,9 @@
 // figures need; an entry here is 872 bytes.
 //
 // The firmware's library, kGaitLibrary, is one of the two, chosen at build time (make
-// GAIT_LIBRARY=full|simple, default full: gaits/gait_library_select_*.cpp); both are on grids where
-// every entry passes the independent checker (docs/gaits.md).
+// GAIT_LIBRARY=full|simple, default simple until the full library covers more than its (0, 0)
+// entry: gaits/gait_library_select_*.cpp); both are on grids where every entry passes the
+// independent checker (docs/gaits.md).
 //
 // Left and right stance. Every entry is the LEFT-stance step of paper Sec. II-B (DS → SS on the left
 // foot → impact). At v_y = 0 the one-step orbit closes through the mirroring relabelling, so the

@@ -645,7 +645,7 @@ TEST(GaitLibrary, FitsItsFlashBudget) {
   CHECK(gaits::kGaitLibraryFlashBudget_bytes <= 2048u * 1024u);  // linker/cortex_m7_mps2_an500.ld FLASH
 }
 
-// The build's library (GAIT_LIBRARY, default full) is one of the two, with its own plans.
+// The build's library (GAIT_LIBRARY, default simple for now) is one of the two, with its own plans.
 TEST(GaitLibrary, TheFirmwaresLibraryIsOneOfTheBakedOnes) {
   const bool full = &gaits::kGaitLibrary == &gaits::kGaitLibraryFull;
   CHECK(full || &gaits::kGaitLibrary == &gaits::kGaitLibrarySimple);

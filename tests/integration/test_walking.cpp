@@ -198,10 +198,11 @@ bool pelvis_xy_at(const Log& log, double t, double* x, double* y) {
 TEST(Walking, StepsInPlaceForTenSecondsWithoutAFall) {
   // Seed 1 of the step-in-place statistics in docs/walking.md (of seeds 1–8, 6 step the whole 12 s
   // and two fall, at 8.4 and 13.2 s): the gait is not yet robust, this test keeps it from getting worse.
-  const host_sim::RunResult r = run_closed_loop(stepping(kSanitized ? 3.5 : 12.0, 0.0, 0.0));
+  // Under the sanitisers 4.5 s: the launch ends at 2.8 s, then a step every 0.43 s.
+  const host_sim::RunResult r = run_closed_loop(stepping(kSanitized ? 4.5 : 12.0, 0.0, 0.0));
   CHECK_FALSE(r.fell);
   CHECK(r.supervisor.mode == fw::Mode::kRun);
-  CHECK(r.walking.steps >= (kSanitized ? 2u : 20u));  // 0.43 s per step
+  CHECK(r.walking.steps >= (kSanitized ? 3u : 20u));
   UNSIGNED_LONGS_EQUAL(0, r.output.commands_rejected);
 }
 

@@ -4,8 +4,9 @@
 //     u = −Y(q)⁻¹ (K_p y + K_d ẏ) + Σ_{i∈{L,R}} s_i J̄_{i,m}ᵀ M g,     s_L + s_R = 1,
 // on the baked gaits' outputs (algorithms/control/gait_outputs.hpp), with the step-to-step
 // foot-placement regulator Δp_nsf = K̃_p (v̄_k − v_ref) + K̃_d (v̄_k − v̄_{k−1}) (plus an in-step capture
-// offset) moving the swing foot's target over the swing, gait selection from the library by the commanded velocity, and a
-// motion transition that keeps the desired outputs and their rates continuous across every switch.
+// offset) moving the swing foot's target over the swing, gait selection from the library by the
+// commanded velocity, and a motion transition that keeps the desired outputs and their rates
+// continuous across every switch.
 //
 // Sub-modes (inside the supervisor's RUN; the caller resets the controller whenever RUN is left):
 //   kStand   double support on both feet, p̄_com over the feet's midpoint. Entered at start-up from
@@ -116,13 +117,15 @@ struct WalkingConfig {
   double touchdown_max_height_m = 0.06;   // swing foot above the stance foot's level: no touchdown
   double touchdown_level_m = 0.01;       // ... or past phase 1 with the swing sole this near its level
   double ss_timeout_phase = 1.3;          // ... or at this phase without contact (fallback)
-  // Raibert regulator (control-estimation facts, hardware values), heading frame.
+  // Step-to-step regulator (paper III-B), heading frame.
+  // [s]; the facts' hardware values (0.03/0.045, 0.17/0.225) serve a robot whose HZD gait does most
+  // of the work: here they left a 0.2–0.4 m/s drift in place (docs/walking.md).
   double reg_kp[2] = {0.2, 0.3};
   double reg_kd[2] = {0.0, 0.0};
   double reg_clamp_m[2] = {0.25, 0.30};
   double placement_blend_phase = 0.7;       // Δp reaches the swing target in full by this phase
-  double capture_filter_s = 0.01;
-  bool capture_use_estimate = true;           // capture rate: the estimator's velocity (else the output rate)           // low-pass of the capture offset (rates are noisy)
+  double capture_filter_s = 0.01;           // low-pass of the capture offset (rates are noisy)
+  bool capture_use_estimate = true;         // capture rate: the estimator's velocity (else the output rate)
   double capture_gain[2] = {0.6, 1.2};      // in-step capture offset (see walking_controller.cpp)
   double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick
   double command_rate_mps2 = 0.3;

@@ -476,14 +476,20 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     }
     phase = sigma;
   } else {
-    // Regulator (paper III-B): the swing foot's final position moves by Δp_nsf, heading frame,
-    // on the last two Bézier coefficients of p̄_com − p_sw (x, y); mirrored in right stance.
+    // Regulator (paper III-B): the swing foot's target moves by Δp_nsf, heading frame (mirrored in
+    // right stance), applied below over the swing.
     gaits::GaitLibraryEntry& g = state.gait;
-    if (in.estimate_valid && finite(in.v_H_m_s[0]) && finite(in.v_H_m_s[1])) {
+    const bool v_ok = in.estimate_valid && finite(in.v_H_m_s[0]) && finite(in.v_H_m_s[1]);
+    if (v_ok) {
       state.v_sum[0] += in.v_H_m_s[0];
       state.v_sum[1] += in.v_H_m_s[1];
       ++state.v_count;
     }
+    // The plan at this tick: the desired outputs before the regulator and the transition, and the
+    // reference of the capture offset.
+    const double t_plan = state.t_s - state.t_domain_s - state.launch_s;
+    plan_outputs(g, state.domain, t_plan, y_des, dy_des, &phase);
+    if (phase < 0.0) phase = 0.0;
     double dp[2] = {0.0, 0.0};
     // v̄_k is the last completed step's average velocity (DS + SS, touchdown to touchdown), v̄_{k−1}
     // the one before: the paper's step-to-step regulator. Over a whole step of a periodic orbit the
@@ -502,32 +508,23 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       // Within the step: the capture offset of p̄_com's deviation from the plan (linear inverted
       // pendulum, T_c = sqrt(h/g)), so that a step that started off its orbit ends under its COM:
       // Δp += k_c (e + T_c ė) of p̄_com − p_st (x, y), stance frame, measured each tick.
-      double yp[kMaxOutputs], dyp[kMaxOutputs], ph;
-      plan_outputs(g, state.domain, state.t_s - state.t_domain_s, yp, dyp, &ph);
-      const double Tc = std::sqrt(yp[2] > 0.1 ? yp[2] / config.gravity_mps2 : 0.08);
+      const double Tc = std::sqrt(y_des[2] > 0.1 ? y_des[2] / config.gravity_mps2 : 0.08);
       const double a = config.capture_filter_s > config.tick_s ? config.tick_s / config.capture_filter_s : 1.0;
       // The rate: the estimator's pelvis velocity (stance frame) when it is valid — with the stance
       // foot fixed it is d(p̄_com − p_st)/dt up to the pelvis rotation — rather than the kinematic
       // output rate, which carries every joint-velocity spike of the touchdown.
       double rate[2] = {dy[0], dy[1]};
-      if (config.capture_use_estimate && in.estimate_valid && finite(in.v_H_m_s[0]) && finite(in.v_H_m_s[1])) {
+      if (config.capture_use_estimate && v_ok) {
         rate[0] = in.v_H_m_s[0];
         rate[1] = state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1];
       }
       for (int k = 0; k < 2; ++k) {
-        const double raw = config.capture_gain[k] * ((y[k] - yp[k]) + Tc * (rate[k] - dyp[k]));
+        const double raw = config.capture_gain[k] * ((y[k] - y_des[k]) + Tc * (rate[k] - dy_des[k]));
         state.capture_view[k] += a * (clamp(raw, -config.reg_clamp_m[k], config.reg_clamp_m[k]) - state.capture_view[k]);
         dp_view[k] += state.capture_view[k];
       }
     }
     for (int k = 0; k < 2; ++k) dp_view[k] = clamp(dp_view[k], -config.reg_clamp_m[k], config.reg_clamp_m[k]);
-    dp[0] = dp_view[0];
-    dp[1] = state.stance == 1 ? -dp_view[1] : dp_view[1];
-    state.last_dp[0] = dp[0];
-    state.last_dp[1] = dp[1];
-    const double t_plan = state.t_s - state.t_domain_s - state.launch_s;
-    plan_outputs(g, state.domain, t_plan, y_des, dy_des, &phase);
-    if (phase < 0.0) phase = 0.0;
     if (ss) {
       // Δp moves the swing foot's target progressively over the swing (smooth step over
       // [0, placement_blend_phase]) rather than on the last two Bézier coefficients alone, whose

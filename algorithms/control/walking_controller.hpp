@@ -195,7 +195,6 @@ struct WalkingState {
   double v_prev[2] = {0.0, 0.0};     // average velocity of the last completed step (v̄_k)
   double v_prev2[2] = {0.0, 0.0};    // ... of the step before (v̄_{k−1})
   int num_step_velocities = 0;       // how many of those two are set
-  double last_dp[2] = {0.0, 0.0};
   double capture_view[2] = {0.0, 0.0};   // filtered capture offset, stance frame
   uint32_t steps = 0;
   bool fallen = false;

@@ -265,16 +265,35 @@ void start_transition(WalkingState& state, const WalkingConfig& config, int n, c
   (void)config;
 }
 
-void enter_stand(WalkingState& state, const StanceMeasurement& m) {
+void enter_stand(WalkingState& state, const StanceMeasurement& m, bool keep_rates) {
   state.mode = WalkMode::kStand;
   state.domain = Domain::kDoubleSupport;
   state.stance = 0;
   state.t_mode_s = state.t_s;
-  for (int i = 0; i < gaits::kDsOutputs; ++i) state.stand_start[i] = m.y_ds[i];
+  for (int i = 0; i < gaits::kDsOutputs; ++i) {
+    state.stand_start[i] = m.y_ds[i];
+    state.stand_start_rate[i] = keep_rates ? m.yd_ds[i] : 0.0;
+  }
   // Frozen at entry: the offset moves with the legs, and a target that followed it would follow
   // the error (a slow positive feedback measured in the lateral sway).
   state.stand_com_offset[0] = m.com_offset(0);
   state.stand_com_offset[1] = m.com_offset(1);
+}
+
+// Stop conditions. Standing is double support on two line feet: with the feet one behind the other
+// (a walking stride) or crossed there is no lateral base, and the pelvis rolls over (measured: a stop
+// at 0.2 m/s with the feet 3 cm apart laterally fell sideways within a second). So the stop waits for
+// a slow step, makes the next one land wide, and stands only if the feet are then side by side.
+bool slow_enough_to_stop(const WalkingConfig& config, const WalkingState& state) {
+  return std::fabs(state.vx_cmd) < 0.02 && std::fabs(state.vy_cmd) < 0.02 && state.num_step_velocities > 0 &&
+         std::hypot(state.v_prev[0], state.v_prev[1]) < config.stop_max_speed_mps;
+}
+
+bool feet_can_stand(const WalkingConfig& config, const StanceMeasurement& m) {
+  const Vec3 other_from_stance = m.r_foot[1] - m.r_foot[0];  // stance frame: the other foot at −y
+  const double width = -other_from_stance(1);
+  return std::fabs(other_from_stance(0)) < config.stop_max_stagger_m && width > config.stop_min_width_m &&
+         width < config.stop_max_width_m;
 }
 
 double stand_height(const WalkingConfig& config) {
@@ -288,8 +307,28 @@ double stand_height(const WalkingConfig& config) {
 
 }  // namespace
 
-WalkingConfig make_walking_config() {
+// Foot-placement gains per gait model. Both are measured (8–16 seeds × in place, 0.3 m/s forward,
+// 0.1 m/s lateral, 12 s; docs/walking.md), and the compliant model's agree with the linear inverted
+// pendulum: for the capture offset k (e + T_c ė) evaluated at touchdown with T = 0.4 s, T_c = 0.28 s
+// the step-to-step map's spectral radius is 0.77 at k = 0.5, 0.94 at 0.6 and above one from k ≈ 0.63
+// (and a one-step-delayed regulator K̃_p only adds to it), so k = 0.6 and a small K̃_p. The compliant
+// model's library is its stepping gait alone today: a command beyond it is given to the capture
+// reference at half weight (the regulator supplies the rest). The rigid model's plan is followed by
+// a stance leg that makes up its springs' compression; its lateral capture needs twice the gain
+// (1.2; at 0.6 it fell in 7 of 8 runs in place), and the command stays the library's alone.
+void set_gait_model_gains(WalkingConfig& c) {
+  const bool compliant = c.library != nullptr && c.library->model == gaits::GaitModel::kFull;
+  c.capture_gain[0] = 0.6;
+  c.capture_gain[1] = compliant ? 0.6 : 1.2;
+  c.reg_kp[0] = compliant ? 0.1 : 0.2;
+  c.reg_kp[1] = 0.3;
+  c.capture_command_beyond_library = compliant ? 0.5 : 0.0;
+}
+
+WalkingConfig make_walking_config(const gaits::GaitLibrary* library) {
   WalkingConfig c;
+  c.library = library;
+  set_gait_model_gains(c);
   for (int i = 0; i < kNumMotors; ++i) {
     c.torque_limit_Nm[i] = cassie::joint_torque_limit_Nm(cassie::kLegActuators[i % kMotorsPerLeg]);
   }
@@ -306,8 +345,9 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   state.t_s += config.tick_s;
   // Command: clamped stick, rate limited (the joystick rate limit of the facts).
   {
-    const double vx_target = finite(in.vx_command_mps) ? clamp(in.vx_command_mps, -config.vx_max_mps, config.vx_max_mps) : 0.0;
-    const double vy_target = finite(in.vy_command_mps) ? clamp(in.vy_command_mps, -config.vy_max_mps, config.vy_max_mps) : 0.0;
+    const bool stopping = state.mode == WalkMode::kStep && in.request == WalkRequest::kStand;
+    const double vx_target = stopping ? 0.0 : finite(in.vx_command_mps) ? clamp(in.vx_command_mps, -config.vx_max_mps, config.vx_max_mps) : 0.0;
+    const double vy_target = stopping ? 0.0 : finite(in.vy_command_mps) ? clamp(in.vy_command_mps, -config.vy_max_mps, config.vy_max_mps) : 0.0;
     const double dv = config.command_rate_mps2 * config.tick_s;
     state.vx_cmd += clamp(vx_target - state.vx_cmd, -dv, dv);
     state.vy_cmd += clamp(vy_target - state.vy_cmd, -dv, dv);
@@ -351,7 +391,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   // ---- mode and domain switching ----
   if (state.mode == WalkMode::kInactive || state.mode == WalkMode::kDamp) {
     const bool from_damp = state.mode == WalkMode::kDamp;
-    enter_stand(state, m);
+    enter_stand(state, m, false);
     if (!from_damp) state.t_mode_s = 0.0;  // the start-up torque ramp runs from reset
   }
   if (state.mode == WalkMode::kStand && in.request == WalkRequest::kStep &&
@@ -361,6 +401,8 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     state.domain = Domain::kDoubleSupport;
     state.t_domain_s = state.t_s;
     state.stop_requested = false;
+    state.stop_steps = 0;
+    state.stop_armed = false;
     state.v_sum[0] = state.v_sum[1] = 0.0;
     state.v_count = 0;
     state.num_step_velocities = 0;
@@ -372,7 +414,12 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     start_transition(state, config, gaits::kDsOutputs, state.last_y_desired, state.last_dy_desired);
   }
   if (state.mode == WalkMode::kStep) {
-    if (in.request == WalkRequest::kStand) state.stop_requested = true;
+    // A stand request is followed while it lasts (the operator may take it back before the stop).
+    state.stop_requested = in.request == WalkRequest::kStand;
+    if (!state.stop_requested) {
+      state.stop_steps = 0;
+      state.stop_armed = false;
+    }
     const double t_dom = state.t_s - state.t_domain_s;
     if (state.domain == Domain::kDoubleSupport && t_dom >= state.gait.ds_duration_s + state.launch_s) {
       state.launch_s = 0.0;
@@ -429,13 +476,22 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
           out.nonfinite_replaced = true;
           return;
         }
+        // Stop (a stand request): steps in place with the command brought to zero until a step is slow
+        // enough; the step after it is the stopping step (it lands wide: below), and standing begins
+        // at its touchdown if the feet are side by side.
+        bool stand_now = false;
         if (state.stop_requested) {
+          stand_now = (state.stop_armed && feet_can_stand(config, m)) || state.stop_steps >= config.stop_max_extra_steps;
+          ++state.stop_steps;
+          state.stop_armed = slow_enough_to_stop(config, state);
+        }
+        if (stand_now) {
           // Back to standing, in the robot's own (left) frame, from the pose at touchdown.
           state.stance = 0;
           make_view(in, 0, view);
           measure(config, view, m);
           if (!m.ok) return;
-          enter_stand(state, m);
+          enter_stand(state, m, true);
         } else {
           state.domain = Domain::kDoubleSupport;
           state.t_domain_s = state.t_s;
@@ -473,6 +529,14 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
     for (int i = 0; i < gaits::kDsOutputs; ++i) {
       y_des[i] = state.stand_start[i] + (target[i] - state.stand_start[i]) * sigma;
       dy_des[i] = (target[i] - state.stand_start[i]) * dsigma / T;
+    }
+    // From stepping, the outputs' rates at the stop fade out over the motion transition (as at every
+    // switch while stepping): a target at rest from the first tick jolted the body into a hop.
+    double h0, h1, dh0, dh1;
+    hermite_fade(state.t_s - state.t_mode_s, config.transition_s, &h0, &h1, &dh0, &dh1);
+    for (int i = 0; i < gaits::kDsOutputs; ++i) {
+      y_des[i] += h1 * state.stand_start_rate[i];
+      dy_des[i] += dh1 * state.stand_start_rate[i];
     }
     phase = sigma;
   } else {
@@ -518,8 +582,14 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
         rate[0] = in.v_H_m_s[0];
         rate[1] = state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1];
       }
+      // The reference rate is the plan's, plus the part of the command the gait library cannot
+      // represent (a command beyond its grid, where the gait is the edge entry's): without it the
+      // capture term would brake every step at the edge entry's speed.
+      const double beyond[2] = {config.capture_command_beyond_library * (state.vx_cmd - g.vx_mps),
+                                config.capture_command_beyond_library *
+                                    ((state.stance == 1 ? -state.vy_cmd : state.vy_cmd) - g.vy_mps)};
       for (int k = 0; k < 2; ++k) {
-        const double raw = config.capture_gain[k] * ((y[k] - y_des[k]) + Tc * (rate[k] - dy_des[k]));
+        const double raw = config.capture_gain[k] * ((y[k] - y_des[k]) + Tc * (rate[k] - dy_des[k] - beyond[k]));
         state.capture_view[k] += a * (clamp(raw, -config.reg_clamp_m[k], config.reg_clamp_m[k]) - state.capture_view[k]);
         dp_view[k] += state.capture_view[k];
       }
@@ -537,6 +607,18 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       for (int k = 0; k < 2; ++k) {
         y_des[4 + k] -= b * dp_view[k];
         dy_des[4 + k] -= db / (sb * T) * dp_view[k];
+      }
+      if (state.stop_armed) {
+        // A stopping step lands at least stop_step_width_m beside the stance foot, so that standing
+        // has a lateral base (the gaits' own steps are 3–10 cm wide): p_sw − p_st = y1 − y5 (y); and
+        // at least half that beyond p̄_com's capture point y + T_c ẏ (LIP), so that the body comes to
+        // rest between the feet rather than over the new one: y5 ≥ W/2 − T_c ẏ.
+        const double Tc = std::sqrt(y_des[2] > 0.1 ? y_des[2] / config.gravity_mps2 : 0.08);
+        const double vy_view = v_ok ? (state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1]) : dy[kLateralComOutput];
+        const double W = config.stop_step_width_m;
+        const double a = y[kLateralComOutput] + W, c = 0.5 * W - Tc * vy_view;
+        const double min_y5 = a > c ? a : c;
+        if (y_des[5] < min_y5) y_des[5] += b * (min_y5 - y_des[5]);
       }
     }
     double h0, h1, dh0, dh1;
@@ -620,7 +702,14 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       const Vec3 c_rel = m.com_offset - m.r_foot[1];        // COM − p_other
       const Vec3 feet = m.r_foot[0] - m.r_foot[1];          // p_st − p_other
       const double len2 = feet.head<2>().squaredNorm();
-      const double s = len2 > 1e-6 ? clamp(c_rel.head<2>().dot(feet.head<2>()) / len2, 0.0, 1.0) : 0.5;
+      double s = len2 > 1e-6 ? clamp(c_rel.head<2>().dot(feet.head<2>()) / len2, 0.0, 1.0) : 0.5;
+      if (state.mode == WalkMode::kStand) {
+        // Standing: each leg keeps at least stand_min_weight_share of the weight. Following the
+        // measured COM alone is a positive feedback on a narrow base: a drift towards one foot unloads
+        // the other, the only leg that can push the body back (measured: a stand entered at 0.12 m/s
+        // sideways lifted the outer foot and fell over the inner one).
+        s = clamp(s, config.stand_min_weight_share, 1.0 - config.stand_min_weight_share);
+      }
       weight[0] = s;
       weight[1] = 1.0 - s;
     }

@@ -108,6 +108,7 @@ struct WalkingConfig {
   // times the leg's share of the weight (the sole's half length is 0.08 m; parameter table).
   double ankle_lever_m = 0.05;
   double torque_ramp_s = 0.2;
+  double stand_min_weight_share = 0.3;   // standing: each leg's least share of the gravity compensation
   double stand_settle_s = 1.0;
   bool stand_use_gait_pitch = false;      // standing pelvis pitch: the gait's DS pitch, or level
   double stand_com_height_m = 0.0;        // ≤ 0: the library's (0, 0) gait's DS height
@@ -120,13 +121,22 @@ struct WalkingConfig {
   // Step-to-step regulator (paper III-B), heading frame.
   // [s]; the facts' hardware values (0.03/0.045, 0.17/0.225) serve a robot whose HZD gait does most
   // of the work: here they left a 0.2–0.4 m/s drift in place (docs/walking.md).
-  double reg_kp[2] = {0.2, 0.3};
+  double reg_kp[2] = {0.2, 0.3};           // per gait model: set_gait_model_gains
   double reg_kd[2] = {0.0, 0.0};
   double reg_clamp_m[2] = {0.25, 0.30};
   double placement_blend_phase = 0.7;       // Δp reaches the swing target in full by this phase
   double capture_filter_s = 0.01;           // low-pass of the capture offset (rates are noisy)
   bool capture_use_estimate = true;         // capture rate: the estimator's velocity (else the output rate)
-  double capture_gain[2] = {0.6, 1.2};      // in-step capture offset (see walking_controller.cpp)
+  double capture_gain[2] = {0.6, 1.2};      // in-step capture offset (per gait model: set_gait_model_gains)
+  double capture_command_beyond_library = 0.0;  // share of a command beyond the library in the capture reference
+  // Stop (a stand request): the command goes to zero; after a step slower than stop_max_speed_mps the
+  // next step lands at least stop_step_width_m wide, and standing begins at its touchdown if the feet
+  // are side by side (or after stop_max_extra_steps steps whatever the pose).
+  double stop_max_speed_mps = 0.25;   // last step's average speed
+  double stop_max_stagger_m = 0.10;   // |fore-aft offset| of the feet
+  double stop_min_width_m = 0.12, stop_max_width_m = 0.45;  // lateral distance of the feet
+  int stop_max_extra_steps = 12;
+  double stop_step_width_m = 0.2;     // a stopping step lands at least this far beside the stance foot
   double vx_max_mps = 0.6, vy_max_mps = 0.1;  // full stick
   double command_rate_mps2 = 0.3;
   double damping_Nms_rad[kMotorsPerLeg] = {1.0, 1.0, 1.0, 1.0, 1.0};  // compensation (parameter table)
@@ -136,8 +146,10 @@ struct WalkingConfig {
   double torque_limit_Nm[kNumMotors] = {};   // filled by make_walking_config
 };
 
-// Defaults with the torque limits and damping from the parameter table.
-WalkingConfig make_walking_config();
+// Defaults with the torque limits and damping from the parameter table, and the foot-placement
+// gains of the library's gait model (rigid or compliant: set_gait_model_gains).
+WalkingConfig make_walking_config(const gaits::GaitLibrary* library = &gaits::kGaitLibrary);
+void set_gait_model_gains(WalkingConfig& c);
 
 struct WalkingInput {
   double q_WB_wxyz[4];               // pelvis orientation (IMU)
@@ -183,12 +195,15 @@ struct WalkingState {
   double offset[kMaxOutputs] = {};   // motion transition: y_d = B(s) + h(t) offset + ...
   double offset_rate[kMaxOutputs] = {};
   double stand_start[gaits::kDsOutputs] = {};
+  double stand_start_rate[gaits::kDsOutputs] = {};  // output rates when a stop entered standing
   double stand_com_offset[2] = {0.0, 0.0};
   double ss_roll_pitch[2] = {0.0, 0.0};
   double launch_s = 0.0;                 // > 0 while the first step's DS is held (launch)  // SS pelvis roll and pitch targets (stance frame)
   double last_y_desired[kMaxOutputs] = {}, last_dy_desired[kMaxOutputs] = {};
   int last_num_outputs = 0;
   bool stop_requested = false;
+  int stop_steps = 0;                // steps since the stand request (stop)
+  bool stop_armed = false;           // this step is the stopping step
   double vx_cmd = 0.0, vy_cmd = 0.0; // rate-limited command
   double v_sum[2] = {0.0, 0.0};      // regulator: velocity summed over the step
   int v_count = 0;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gaits/gait_library.hpp"
+
 namespace host_sim {
 
 namespace {
@@ -121,6 +123,16 @@ void visit_columns(const LogSample& s, Emit&& emit) {
   for (int f = 0; f < 2; ++f) {
     emit(std::string("contact_") + kSide[f], "0/1", "true contact: |GRF| > 1 N", s.contact[f] ? 1.0 : 0.0);
   }
+  for (int f = 0; f < 2; ++f) {
+    const std::string n = std::string("true_") + kSide[f];
+    emit(n + "_shin_rad", "rad", "true shin (knee leaf) spring deflection, simulator joint", s.legs.shin_rad[f]);
+    emit(n + "_heel_spring_rad", "rad", "true heel spring deflection, simulator joint", s.legs.heel_rad[f]);
+    emit(n + "_com_bar_above_foot_m", "m",
+         "true p̄_com z − foot origin z on the real (deflected) leg, from the simulator's pose and joints",
+         s.legs.com_bar_above_foot_m[f]);
+  }
+  emit("gait_library", "-", "the firmware's gait library in this run: 0 full model, 1 simple model (nan: no firmware)",
+       s.firmware_present ? static_cast<double>(gaits::kGaitLibrary.model) : nan);
   emit("walk_mode", "-", "walking sub-mode: 0 inactive 1 stand 2 step 3 damp", s.walk_mode);
   emit("walk_domain", "-", "0 double support, 1 single support", s.walk_domain);
   emit("walk_stance", "-", "stance leg: 0 left, 1 right", s.walk_stance);
@@ -158,6 +170,7 @@ void fill_log_truth(const CassieSim& sim, LogSample* sample) {
   sample->time_s = sim.time_s();
   sample->truth = sim.pelvis_truth();
   sim.foot_contact_forces(sample->grf_W_N);
+  leg_truth(sim, &sample->legs);
   for (int f = 0; f < 2; ++f) {
     const double* g = sample->grf_W_N[f];
     sample->contact[f] = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) > kContactForceThreshold_N;

@@ -14,12 +14,15 @@
 //   command         the torque the simulator applied in this step (what the firmware wrote)
 //   contact         true GRF per foot (world frame, force of the ground on the foot) and a true
 //                   contact flag per foot (|GRF| > kContactForceThreshold_N)
+//   leg truth       spring deflections and p̄_com height above each foot (host_sim/fidelity/)
+//   walking         the walking controller's state and outputs; the firmware's gait library
 #include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "hal/cassie_udp/cassie_out.hpp"
+#include "host_sim/fidelity/leg_truth.hpp"
 #include "host_sim/sim/cassie_sim.hpp"
 
 namespace host_sim {
@@ -47,6 +50,8 @@ struct LogSample {
   double command_Nm[10] = {};
   double grf_W_N[2][3] = {};
   bool contact[2] = {false, false};
+  // Leg truth for the plan-versus-execution numbers (host_sim/fidelity/leg_truth.hpp).
+  LegTruth legs{};
   // Walking controller (fw::walking_output()): sub-mode (0 inactive 1 stand 2 step 3 damp), domain
   // (0 DS, 1 SS), stance leg (0 left, 1 right), phase, and actual/desired outputs in the stance frame
   // (right stance mirrored; unused outputs NaN).

@@ -184,6 +184,13 @@ HOST_LIBS_SIM := $(BUILD)/host/lib/libhost_sim.a $(BUILD)/host/lib/libhal_host.a
 $(HOST_SIM_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/host_sim/apps/%.o $(HOST_LIBS_SIM)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
 
+# cassie-run with each gait library whatever GAIT_LIBRARY is (make sim's fidelity runs, docs/walking.md
+# "Fidelity"): the selector object linked ahead of the core library, whose own selector is then not
+# pulled from the archive.
+$(BUILD)/host/cassie-run-full $(BUILD)/host/cassie-run-simple: $(BUILD)/host/cassie-run-%: \
+    $(BUILD)/host/obj/host_sim/apps/cassie-run.o $(BUILD)/host/obj/gaits/gait_library_select_%.o $(HOST_LIBS_SIM)
+	$(L)$(CXX) -o $@ $(filter %.o,$^) -Wl,--start-group $(HOST_LIBS_SIM) -Wl,--end-group $(MUJOCO_LIBS)
+
 GAIT_OPT_LIBS := $(BUILD)/host/lib/libgait_optimizer.a $(BUILD)/host/lib/libhal_posix.a $(BUILD)/host/lib/libcassie_core.a
 $(GAIT_OPT_APPS): $(BUILD)/host/%: $(BUILD)/host/obj/gaits/optimizer/apps/%.o $(GAIT_OPT_LIBS)
 	$(L)$(CXX) -o $@ $< -Wl,--start-group $(GAIT_OPT_LIBS) -Wl,--end-group $(IPOPT_LIBS)
@@ -303,14 +310,25 @@ gait-selftest: $(BUILD)/host/gait-opt
 # Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo), the walking
 # scenario first: build/sim/<name>/{log.csv,summary.json,*.png}, build/sim/summary.json (top level:
 # the walking scenario, then "scenarios"), and the paper's figures of the walking run.
-sim: host
+sim: host $(BUILD)/host/cassie-run-full $(BUILD)/host/cassie-run-simple
 	build/host/cassie-run host_sim/scenarios/walking.scn $(filter-out host_sim/scenarios/walking.scn,$(wildcard host_sim/scenarios/*.scn)) --out $(BUILD)/sim
 	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking
+	$(call fidelity_runs,--summary $(BUILD)/sim/summary.json)
+
+# The fidelity runs (docs/walking.md, "Fidelity"): stepping in place with each gait library, the
+# plan-versus-execution numbers of both (into summary.json's "fidelity" with $(1)) and Figs. 4, 7, 8.
+define fidelity_runs
+	$(BUILD)/host/cassie-run-full host_sim/fidelity/stepping_in_place.scn --out $(BUILD)/sim/fidelity/full --parents --no-plots
+	$(BUILD)/host/cassie-run-simple host_sim/fidelity/stepping_in_place.scn --out $(BUILD)/sim/fidelity/simple --parents --no-plots
+	$(BUILD)/host/cassie-fidelity $(BUILD)/sim/fidelity/full $(BUILD)/sim/fidelity/simple $(1)
+	gnuplot -c tools/plot_fidelity.gp $(BUILD)/sim/fidelity
+endef
 
 # The paper's Figs. 5-8 (PNG) from the walking scenario (docs/walking.md): build/sim/walking/fig*.png.
-figures: host
-	build/host/cassie-run host_sim/scenarios/walking.scn --out $(BUILD)/sim/walking
+figures: host $(BUILD)/host/cassie-run-full $(BUILD)/host/cassie-run-simple
+	build/host/cassie-run host_sim/scenarios/walking.scn --out $(BUILD)/sim/walking --parents
 	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking
+	$(call fidelity_runs)
 
 video: host
 	rm -rf $(BUILD)/video/frames

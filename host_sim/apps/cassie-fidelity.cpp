@@ -170,6 +170,25 @@ bool plan_cycle_csv(const gaits::GaitTable& plan, std::string* out) {
   return true;
 }
 
+// Issue 20's fidelity criteria, each a measured comparison: the full-model gait tracks its plan
+// (COM height RMS < 1 cm, stance springs RMS < 0.02 rad); the simple-model gait shows the paper's
+// Fig. 4 effect, the pelvis lower than planned and double support longer than planned, and (what
+// makes it the simple model's effect) both more so than with the full-model gait.
+std::string acceptance_json(const host_sim::FidelityResult& full, const host_sim::FidelityResult& simple) {
+  auto drop = [](const host_sim::FidelityResult& r) {
+    return 0.5 * ((r.plan_pelvis_height_ds_m - r.pelvis_height_ds_m) + (r.plan_pelvis_height_ss_m - r.pelvis_height_ss_m));
+  };
+  auto yes = [](bool b) { return b ? std::string("true") : std::string("false"); };
+  return "{\"full_com_height_rms_below_0_01_m\": " + yes(full.com_height_rms_error_m < 0.01) +
+         ", \"full_spring_deflection_rms_below_0_02_rad\": " + yes(full.spring_deflection_rms_error_rad < 0.02) +
+         ", \"simple_pelvis_drop_m\": " + num(drop(simple)) + ", \"full_pelvis_drop_m\": " + num(drop(full)) +
+         ", \"simple_pelvis_below_plan\": " + yes(drop(simple) > 0.0) +
+         ", \"simple_double_support_longer_than_plan\": " +
+         yes(simple.double_support_s > simple.plan_double_support_s) +
+         ", \"simple_drops_more_than_full\": " + yes(drop(simple) > drop(full)) +
+         ", \"simple_double_support_longer_than_full\": " + yes(simple.double_support_s > full.double_support_s) + "}";
+}
+
 // Inserts (or replaces) "fidelity": OBJECT as the last member of the JSON object in `path`.
 bool add_to_summary(const std::string& path, const std::string& object, std::string* error) {
   std::ifstream in(path);
@@ -233,6 +252,7 @@ int main(int argc, char** argv) {
 
   std::string object = "{\"skip_steps\": " + std::to_string(skip_steps);
   bool seen[2] = {false, false};
+  host_sim::FidelityResult results[2];
   for (const std::string& dir : dirs) {
     host_sim::LogTable log;
     host_sim::FidelityResult r;
@@ -270,6 +290,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     object += std::string(", \"") + model_name(model) + "\": " + json;
+    results[model] = r;
     std::printf("fidelity %-6s %2d of %2d steps (first %d skipped%s)  COM height rms %.4f m (mean %+.4f)  "
                 "stance springs rms %.4f rad (shin %.4f, heel %.4f)  pelvis DS/SS %.3f/%.3f m (plan %.3f/%.3f)  "
                 "double support %.3f s (plan %.3f)\n",
@@ -277,6 +298,11 @@ int main(int argc, char** argv) {
                 r.com_height_rms_error_m, r.com_height_mean_error_m, r.spring_deflection_rms_error_rad,
                 r.stance_shin_rms_error_rad, r.stance_heel_rms_error_rad, r.pelvis_height_ds_m, r.pelvis_height_ss_m,
                 r.plan_pelvis_height_ds_m, r.plan_pelvis_height_ss_m, r.double_support_s, r.plan_double_support_s);
+  }
+  if (seen[0] && seen[1]) {
+    const std::string verdict = acceptance_json(results[0], results[1]);
+    object += ", \"acceptance\": " + verdict;
+    std::printf("fidelity acceptance %s\n", verdict.c_str());
   }
   object += "}";
   if (!summary.empty() && !add_to_summary(summary, object, &error)) {

@@ -100,6 +100,12 @@ std::string result_json(const host_sim::FidelityResult& r, const gaits::GaitTabl
   field("plan_pelvis_height_ss_m", num(r.plan_pelvis_height_ss_m));
   field("double_support_s", num(r.double_support_s));
   field("plan_double_support_s", num(r.plan_double_support_s));
+  field("com_height_error_parts",
+        "{\"tracking_mean_m\": " + num(r.com_tracking_mean_m) + ", \"tracking_rms_m\": " + num(r.com_tracking_rms_m) +
+            ", \"desired_vs_plan_mean_m\": " + num(r.com_desired_vs_plan_mean_m) +
+            ", \"desired_vs_plan_rms_m\": " + num(r.com_desired_vs_plan_rms_m) +
+            ", \"deflection_mean_m\": " + num(r.com_deflection_mean_m) +
+            ", \"deflection_rms_m\": " + num(r.com_deflection_rms_m) + "}");
   return j + "}";
 }
 

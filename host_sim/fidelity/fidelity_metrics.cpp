@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaits/bezier.hpp"
 #include "host_sim/fidelity/plan_sampler.hpp"
 
 namespace host_sim {
@@ -96,7 +97,8 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
   const int complete = starts.empty() ? 0 : static_cast<int>(starts.size()) - 1;
   out->steps = complete;
 
-  Rms com, shin, heel, springs;
+  const int col_y2 = log.column("walk_y2"), col_yd2 = log.column("walk_yd2");
+  Rms com, shin, heel, springs, tracking, desired, deflection;
   double ds_sum = 0.0, ss_sum = 0.0;
   long ds_n = 0, ss_n = 0;
   double both_contact_s = 0.0;
@@ -152,6 +154,13 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
       heel.add(t.stance_heel_rad - t.plan_stance_heel_rad);
       springs.add(t.stance_shin_rad - t.plan_stance_shin_rad);
       springs.add(t.stance_heel_rad - t.plan_stance_heel_rad);
+      if (col_y2 >= 0 && col_yd2 >= 0) {
+        const double y2 = log.rows[r][col_y2], yd2 = log.rows[r][col_yd2];
+        const double b = gaits::bezier_value(t.domain == 0 ? plan.alpha_ds[2] : plan.alpha_ss[2], t.phase);
+        tracking.add(y2 - yd2);
+        desired.add(yd2 - b);
+        deflection.add((t.com_bar_above_stance_m - y2) - (t.plan_com_bar_above_stance_m - b));
+      }
       if (t.double_support) {
         ds_sum += t.pelvis_z_m;
         ++ds_n;
@@ -185,6 +194,12 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
   out->stance_shin_rms_error_rad = shin.rms();
   out->stance_heel_rms_error_rad = heel.rms();
   out->spring_deflection_rms_error_rad = springs.rms();
+  out->com_tracking_mean_m = tracking.mean();
+  out->com_tracking_rms_m = tracking.rms();
+  out->com_desired_vs_plan_mean_m = desired.mean();
+  out->com_desired_vs_plan_rms_m = desired.rms();
+  out->com_deflection_mean_m = deflection.mean();
+  out->com_deflection_rms_m = deflection.rms();
   out->pelvis_height_ds_m = ds_n ? ds_sum / ds_n : nan;
   out->pelvis_height_ss_m = ss_n ? ss_sum / ss_n : nan;
   out->double_support_s = out->steps_counted ? both_contact_s / out->steps_counted : nan;

@@ -22,6 +22,14 @@
 // are its own time averages over its DS and SS. Double-support time: per step, the time both feet are
 // in true contact (sum over the counted steps / their number; any both-feet contact counts, planned
 // or not); the plan's is its DS duration.
+//
+// Where the COM-height error comes from (if the log has walk_y2 and walk_yd2, the controller's
+// actual and desired p̄_com − p_st z on the undeflected leg): error = truth − plan splits exactly into
+//   tracking          y2 − yd2                           (the controller's output error),
+//   desired vs plan   yd2 − B(s)                         (the motion transition's and regulator's
+//                                                         offsets on top of the plan's Bézier B),
+//   deflection        (truth − y2) − (plan − B(s))       (the real leg's shortening by the springs
+//                                                         and the tarsus, beyond the planned one).
 #include <string>
 #include <vector>
 
@@ -75,6 +83,10 @@ struct FidelityResult {
   double plan_pelvis_height_ds_m = 0.0, plan_pelvis_height_ss_m = 0.0;
   double double_support_s = 0.0;
   double plan_double_support_s = 0.0;
+  // The COM-height error's parts (header comment; NaN without walk_y2/walk_yd2): mean and RMS.
+  double com_tracking_mean_m = 0.0, com_tracking_rms_m = 0.0;
+  double com_desired_vs_plan_mean_m = 0.0, com_desired_vs_plan_rms_m = 0.0;
+  double com_deflection_mean_m = 0.0, com_deflection_rms_m = 0.0;
   std::vector<FidelityStep> step_list;
   std::vector<FidelityTraceRow> trace;
 };

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gaits/bezier.hpp"
 #include "gaits/gait_tables.hpp"
 #include "host_sim/fidelity/fidelity_metrics.hpp"
 #include "host_sim/fidelity/log_table.hpp"
@@ -21,7 +22,7 @@ const char* const kNames[] = {
     "contact_right", "true_left_shin_rad", "true_left_heel_spring_rad", "true_right_shin_rad",
     "true_right_heel_spring_rad", "true_left_com_bar_above_foot_m", "true_right_com_bar_above_foot_m",
     "drive_right_knee_q_rad", "drive_right_knee_dq_rad_s", "drive_right_hip_pitch_q_rad",
-    "drive_right_hip_pitch_dq_rad_s", "gait_library"};
+    "drive_right_hip_pitch_dq_rad_s", "gait_library", "walk_y2", "walk_yd2"};
 
 struct Synthetic {
   double height_offset_m = 0.0;  // added to the stance leg's true height
@@ -30,6 +31,8 @@ struct Synthetic {
   int standing_rows = 100;
   int steps = 8;                 // complete steps; one more is started and left incomplete
   bool fall_after = false;       // the stepping mode ends during the last complete step instead
+  double desired_offset_m = 0.0;  // the controller's desired p̄_com − p_st z over the plan's Bézier
+  double tracking_offset_m = 0.0; // its actual over its desired
 };
 
 // 2 ms rows (the log's 500 Hz), the domains as the controller runs them: DS for the plan's T_ds,
@@ -60,6 +63,9 @@ host_sim::LogTable make_log(const gaits::GaitTable& plan, const Synthetic& c) {
     row[12 + st] = p.com_bar_above_foot_m[0] + c.height_offset_m;
     row[12 + sw] = p.com_bar_above_foot_m[1];
     row[18] = static_cast<double>(plan.model);
+    const double b = gaits::bezier_value(domain == 0 ? plan.alpha_ds[2] : plan.alpha_ss[2], phase);
+    row[20] = b + c.desired_offset_m;
+    row[19] = row[20] + c.tracking_offset_m;
     log.rows.push_back(row);
     t += dt;
   };
@@ -110,6 +116,8 @@ TEST(FidelityMetrics, KnownOffsetsAndContactsGiveTheirClosedFormNumbers) {
   c.height_offset_m = -0.012;
   c.shin_offset_rad = 0.02;
   c.both_contact_rows = 40;  // 80 ms: longer than the plan's DS (into SS: unplanned contact)
+  c.desired_offset_m = 0.003;
+  c.tracking_offset_m = -0.005;
   const host_sim::LogTable log = make_log(plan, c);
   host_sim::FidelityResult r;
   std::string error;
@@ -121,6 +129,11 @@ TEST(FidelityMetrics, KnownOffsetsAndContactsGiveTheirClosedFormNumbers) {
   DOUBLES_EQUAL(0.0, r.stance_heel_rms_error_rad, 1e-12);
   DOUBLES_EQUAL(0.02 / std::sqrt(2.0), r.spring_deflection_rms_error_rad, 1e-12);  // both springs pooled
   DOUBLES_EQUAL(0.080, r.double_support_s, 1e-9);
+  // The parts of the height error: −0.012 = −0.005 (tracking) + 0.003 (desired) − 0.010 (deflection).
+  DOUBLES_EQUAL(-0.005, r.com_tracking_mean_m, 1e-12);
+  DOUBLES_EQUAL(0.003, r.com_desired_vs_plan_mean_m, 1e-12);
+  DOUBLES_EQUAL(-0.010, r.com_deflection_mean_m, 1e-12);
+  DOUBLES_EQUAL(0.010, r.com_deflection_rms_m, 1e-12);
   // The first counted step starts after the standing rows and three steps.
   const double step_s = 0.002 * (std::lround(plan.ds_duration_s / 0.002) + std::lround(plan.ss_duration_s / 0.002));
   DOUBLES_EQUAL(0.002 * c.standing_rows + 3 * step_s, r.counted_from_s, 1e-9);

@@ -3,7 +3,8 @@
 #   fig5_grf.png   vertical leg forces (true), shaded by the firmware's contact classification (75 N /
 #                  5 ms): left only, right only, and double support (both) in its own colour
 #   fig6_com.png   p̄_com relative to the stance foot (x, z) and its x rate: simulation vs the
-#                  controller's desired outputs (the plan's Bézier + motion transition + regulator)
+#                  controller's desired outputs (the plan's Bézier + motion transition + regulator),
+#                  3 s of stepping
 # Figs. 4, 7 and 8 compare a fixed gait with its plan's nodes: they come from make sim's stepping-in-
 # place fidelity runs (tools/plot_fidelity.gp, build/sim/fidelity/), where the plan is one table;
 # while walking, the controller's gait is interpolated across the library between its grid points.
@@ -43,6 +44,9 @@ unset multiplot
 set autoscale y
 
 set output dir."/fig6_com.png"
+# 3 s of stepping from 2 s after its start (a fall at the end of a run would otherwise set the scale).
+stats log using (column("walk_mode") == 2 ? column("time_s") : NaN) nooutput name "STEP"
+if (STEP_records > 0) { set xrange [STEP_min + 2:STEP_min + 5] }
 set multiplot layout 3,1 title "Fig. 6: p̄_com − p_stance, simulation (solid) vs desired = plan + transition + regulator (dashed), stance frame"
 set title "x"
 set ylabel "[m]"
@@ -57,3 +61,4 @@ set ylabel "[m/s]"
 plot log using "time_s":(stepping(column("walk_dy0"))) with lines lw 1 title "sim", \
      log using "time_s":(stepping(column("walk_dyd0"))) with lines dt 2 lw 1.5 title "desired"
 unset multiplot
+set autoscale x

@@ -67,6 +67,14 @@ std::string csv(double v) {
   return text;
 }
 
+// One CSV row of `values`, newline-terminated.
+template <size_t N>
+std::string csv_row(const double (&values)[N]) {
+  std::string row;
+  for (size_t i = 0; i < N; ++i) row += (i ? "," : "") + csv(values[i]);
+  return row + "\n";
+}
+
 bool write_text(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return false;
@@ -124,12 +132,7 @@ std::string trace_csv(const host_sim::FidelityResult& r) {
                              t.plan_right_knee_rad, t.plan_right_knee_rate_rad_s, t.right_hip_pitch_rad,
                              t.right_hip_pitch_rate_rad_s, t.plan_right_hip_pitch_rad,
                              t.plan_right_hip_pitch_rate_rad_s};
-    bool first = true;
-    for (double v : values) {
-      s += (first ? "" : ",") + csv(v);
-      first = false;
-    }
-    s += "\n";
+    s += csv_row(values);
   }
   return s;
 }
@@ -163,12 +166,7 @@ bool plan_cycle_csv(const gaits::GaitTable& plan, std::string* out) {
                                  p.knee_rad[leg], p.knee_rate_rad_s[leg], p.hip_pitch_rad[leg],
                                  p.hip_pitch_rate_rad_s[leg], p.pelvis_z_m, p.com_bar_above_foot_m[0], p.shin_rad[0],
                                  p.heel_rad[0]};
-        bool first = true;
-        for (double v : values) {
-          s += (first ? "" : ",") + csv(v);
-          first = false;
-        }
-        s += "\n";
+        s += csv_row(values);
       }
     }
   }
@@ -267,7 +265,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     const int gait_col = log.column("gait_library");
-    const int model = gait_col >= 0 && !log.rows.empty() && std::isfinite(log.rows[0][gait_col])
+    const int model = gait_col >= 0 && !log.rows.empty() && std::fabs(log.rows[0][gait_col]) < 10.0
                           ? static_cast<int>(log.rows[0][gait_col])
                           : -1;
     const gaits::GaitTable* plan = in_place_plan(model);

@@ -23,6 +23,10 @@ const char* const kColumnNames[kNumCols] = {
     "drive_right_knee_q_rad", "drive_right_knee_dq_rad_s", "drive_right_hip_pitch_q_rad",
     "drive_right_hip_pitch_dq_rad_s", "gait_library"};
 
+// An integer-valued column (mode, domain, stance, library); −1 for a value that is not one (a
+// non-finite value must not reach the cast).
+int as_int(double v) { return std::isfinite(v) && std::fabs(v) < 1e6 ? static_cast<int>(v) : -1; }
+
 struct Rms {
   double sum2 = 0.0, sum = 0.0;
   long n = 0;
@@ -73,7 +77,7 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
   }
   out->plan_double_support_s = plan_time_s(plan, PlanDomain::kSingleSupport, 0.0) - plan_time_s(plan, PlanDomain::kDoubleSupport, 0.0);
   const size_t n = log.rows.size();
-  if (n > 0) out->gait_model = static_cast<int>(log.rows[0][col[kGait]]);
+  if (n > 0) out->gait_model = as_int(log.rows[0][col[kGait]]);
   auto v = [&](size_t r, Col c) { return log.rows[r][col[c]]; };
 
   // Steps: start rows of every DS entered while stepping; the last one started is incomplete.
@@ -81,7 +85,7 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
   size_t end_row = n;  // rows from here on are not stepping any more
   bool stepping = false;
   for (size_t r = 0; r < n; ++r) {
-    const bool step_mode = static_cast<int>(v(r, kMode)) == kWalkModeStep;
+    const bool step_mode = as_int(v(r, kMode)) == kWalkModeStep;
     if (!step_mode) {
       if (stepping) {
         out->stepping_ended = true;
@@ -90,8 +94,8 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
       }
       continue;
     }
-    const bool ds = static_cast<int>(v(r, kDomain)) == 0;
-    if (ds && (!stepping || static_cast<int>(v(r - 1, kDomain)) == 1)) starts.push_back(r);
+    const bool ds = as_int(v(r, kDomain)) == 0;
+    if (ds && (!stepping || as_int(v(r - 1, kDomain)) == 1)) starts.push_back(r);
     stepping = true;
   }
   const int complete = starts.empty() ? 0 : static_cast<int>(starts.size()) - 1;
@@ -111,8 +115,8 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
     t.time_s = v(r, kTime);
     t.step = in_step ? step : -1;
     t.counted = in_step && step >= skip_steps;
-    t.domain = static_cast<int>(v(r, kDomain));
-    t.stance = static_cast<int>(v(r, kStance)) == 1 ? 1 : 0;
+    t.domain = as_int(v(r, kDomain));
+    t.stance = as_int(v(r, kStance)) == 1 ? 1 : 0;
     t.phase = v(r, kPhase);
     const bool contact_l = v(r, kContactL) > 0.5, contact_r = v(r, kContactR) > 0.5;
     t.double_support = contact_l && contact_r;
@@ -128,7 +132,7 @@ bool compute_fidelity(const LogTable& log, const gaits::GaitTable& plan, int ski
     const double nan = std::nan("");
     t.plan_t_s = t.plan_pelvis_z_m = t.plan_com_bar_above_stance_m = t.plan_stance_shin_rad = t.plan_stance_heel_rad = nan;
     t.plan_right_knee_rad = t.plan_right_knee_rate_rad_s = t.plan_right_hip_pitch_rad = t.plan_right_hip_pitch_rate_rad_s = nan;
-    const bool step_mode = static_cast<int>(v(r, kMode)) == kWalkModeStep && r < end_row;
+    const bool step_mode = as_int(v(r, kMode)) == kWalkModeStep && r < end_row;
     if (step_mode) {
       const PlanDomain domain = t.domain == 0 ? PlanDomain::kDoubleSupport : PlanDomain::kSingleSupport;
       PlanPoint p;

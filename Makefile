@@ -309,7 +309,8 @@ gait-selftest: $(BUILD)/host/gait-opt
 .PHONY: sim video figures
 # Every scenario in host_sim/scenarios/, closed loop in-process (firmware + MuJoCo), the walking
 # scenario first: build/sim/<name>/{log.csv,summary.json,*.png}, build/sim/summary.json (top level:
-# the walking scenario, then "scenarios"), and the paper's figures of the walking run.
+# the walking scenario, then "scenarios"), and the paper's Figs. 5, 6 of the walking run; then the
+# fidelity runs (below: "fidelity" in build/sim/summary.json, Figs. 4, 7, 8 in build/sim/fidelity/).
 sim: host $(BUILD)/host/cassie-run-full $(BUILD)/host/cassie-run-simple
 	build/host/cassie-run host_sim/scenarios/walking.scn $(filter-out host_sim/scenarios/walking.scn,$(wildcard host_sim/scenarios/*.scn)) --out $(BUILD)/sim
 	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking
@@ -324,7 +325,8 @@ define fidelity_runs
 	gnuplot -c tools/plot_fidelity.gp $(BUILD)/sim/fidelity
 endef
 
-# The paper's Figs. 5-8 (PNG) from the walking scenario (docs/walking.md): build/sim/walking/fig*.png.
+# The paper's figures (PNG, docs/walking.md): Figs. 5, 6 from the walking scenario
+# (build/sim/walking/), Figs. 4, 7, 8 from the fidelity runs (build/sim/fidelity/).
 figures: host $(BUILD)/host/cassie-run-full $(BUILD)/host/cassie-run-simple
 	build/host/cassie-run host_sim/scenarios/walking.scn --out $(BUILD)/sim/walking --parents
 	gnuplot -c tools/plot_walking.gp $(BUILD)/sim/walking

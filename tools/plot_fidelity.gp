@@ -26,7 +26,13 @@ t_from(g) = (g eq "full" ? TF_min : TS_min)
 
 set output dir."/fig4_full_vs_simple.png"
 set multiplot layout 2,2 title "Fig. 4: full-model vs simple-model gait on the compliant simulation (stepping in place)"
-set yrange [0.85:0.98]
+# One pelvis-height scale for both gaits (their counted steps and plans).
+stats dir."/full/fidelity.csv" using (column("counted") == 1 ? column("pelvis_z_m") : NaN) nooutput name "ZF"
+stats dir."/simple/fidelity.csv" using (column("counted") == 1 ? column("pelvis_z_m") : NaN) nooutput name "ZS"
+z_lo = (ZF_min < ZS_min ? ZF_min : ZS_min) - 0.01
+z_hi = (ZF_max > ZS_max ? ZF_max : ZS_max)
+z_hi = (z_hi > 0.96 ? z_hi : 0.96) + 0.01
+set yrange [z_lo:z_hi]
 set xlabel "time [s]"
 set ylabel "pelvis height [m]"
 do for [g in gaits] {
@@ -35,7 +41,7 @@ do for [g in gaits] {
   set xrange [t_from(g):t_from(g) + 2]
   plot f using "time_s":(counted(column("pelvis_z_m"))) with lines lw 1.5 lc rgb "#1f77b4" title "simulation", \
        f using "time_s":(counted(column("plan_pelvis_z_m"))) with lines dt 2 lw 1.5 lc rgb "black" title "plan", \
-       f using "time_s":(column("counted") == 1 && column("double_support") == 1 ? 0.855 : NaN) with points pt 5 ps 0.3 lc rgb "#2ca02c" title "both feet in contact"
+       f using "time_s":(column("counted") == 1 && column("double_support") == 1 ? z_lo + 0.004 : NaN) with points pt 5 ps 0.3 lc rgb "#2ca02c" title "both feet in contact"
 }
 set autoscale x
 set yrange [0:0.25]

@@ -84,9 +84,10 @@ find_cpp = $(sort $(shell find $(1) -name '*.cpp' 2>/dev/null))
 
 ALG_SRCS  := $(call find_cpp,algorithms)
 # GAIT_LIBRARY=full|simple: which model's gait library the firmware's kGaitLibrary is (both tables
-# are built; gaits/gait_library_select_$(GAIT_LIBRARY).cpp picks one; README). simple until the
-# full model's library covers more than standing still (docs/gaits.md).
-GAIT_LIBRARY ?= simple
+# are built; gaits/gait_library_select_$(GAIT_LIBRARY).cpp picks one; README). full, the paper's
+# point (its gaits execute as planned); its library is its stepping gait alone today, and the
+# controller takes a command beyond it into the foot placement (docs/walking.md).
+GAIT_LIBRARY ?= full
 ifeq ($(filter full simple,$(GAIT_LIBRARY)),)
 $(error GAIT_LIBRARY must be full or simple, not '$(GAIT_LIBRARY)')
 endif

@@ -132,7 +132,7 @@ struct WalkingConfig {
   // Stop (a stand request): the command goes to zero; after a step slower than stop_max_speed_mps the
   // next step lands at least stop_step_width_m wide, and standing begins at its touchdown if the feet
   // are side by side (or after stop_max_extra_steps steps whatever the pose).
-  double stop_max_speed_mps = 0.25;   // last step's average speed
+  double stop_max_speed_mps = 0.10;   // last step's average speed
   double stop_max_stagger_m = 0.10;   // |fore-aft offset| of the feet
   double stop_min_width_m = 0.12, stop_max_width_m = 0.45;  // lateral distance of the feet
   int stop_max_extra_steps = 12;

@@ -162,27 +162,30 @@ TEST(GaitChecker, PassesEveryBakedLibraryGait) {
 // next = null) its impact state misses its own start by the lateral advance and the asymmetry of
 // the two steps, so the periodicity checks fail; into the mirrored step they pass (above). Also
 // the partner lookup: the plan at (v_x, −v_y), and the table itself at v_y = 0. (The closed-loop
-// self-check runs on the first lateral plan only: 3 s each under ASan.)
+// self-check runs on the first lateral plan only: 3 s each under ASan.) Both libraries' plans,
+// whichever the build selects: the lateral entries are the simple library's today.
 TEST(GaitChecker, ChecksALateralGaitIntoTheOtherStepOfItsOrbit) {
-  const gaits::GaitLibraryPlans& plans = gaits::kGaitLibraryPlans;
   int lateral = 0;
-  for (int i = 0; i < plans.num_tables; ++i) {
-    const gaits::GaitTable& t = *plans.tables[i];
-    const gaits::GaitTable* next = host_sim::next_step_plan(plans, t);
-    if (t.vy_mps == 0.0) {
-      CHECK(next == &t);
-      continue;
+  for (const gaits::GaitLibraryPlans* library : {&gaits::kGaitLibraryFullPlans, &gaits::kGaitLibrarySimplePlans}) {
+    const gaits::GaitLibraryPlans& plans = *library;
+    for (int i = 0; i < plans.num_tables; ++i) {
+      const gaits::GaitTable& t = *plans.tables[i];
+      const gaits::GaitTable* next = host_sim::next_step_plan(plans, t);
+      if (t.vy_mps == 0.0) {
+        CHECK(next == &t);
+        continue;
+      }
+      CHECK(next != nullptr && next != &t);
+      DOUBLES_EQUAL(-t.vy_mps, next->vy_mps, 0.0);
+      DOUBLES_EQUAL(t.vx_mps, next->vx_mps, 0.0);
+      if (lateral++ > 0) continue;
+      const host_sim::GaitCheckReport self = host_sim::check_gait(t, {});
+      CHECK(self.status == host_sim::GaitCheckStatus::kOk);
+      CHECK_TEXT(!self.pass, t.name);
+      CHECK_TEXT(!item(self, "periodic base position").pass() || !item(self, "periodic base velocity").pass() ||
+                     !item(self, "periodic joint angles").pass(),
+                 t.name);
     }
-    CHECK(next != nullptr && next != &t);
-    DOUBLES_EQUAL(-t.vy_mps, next->vy_mps, 0.0);
-    DOUBLES_EQUAL(t.vx_mps, next->vx_mps, 0.0);
-    if (lateral++ > 0) continue;
-    const host_sim::GaitCheckReport self = host_sim::check_gait(t, {});
-    CHECK(self.status == host_sim::GaitCheckStatus::kOk);
-    CHECK_TEXT(!self.pass, t.name);
-    CHECK_TEXT(!item(self, "periodic base position").pass() || !item(self, "periodic base velocity").pass() ||
-                   !item(self, "periodic joint angles").pass(),
-               t.name);
   }
   UT_PRINT(StringFromFormat("%d lateral plans", lateral).asCharString());
   CHECK(lateral > 0);

@@ -1,15 +1,18 @@
 // `make bench`: cost of one 2 kHz walking-controller tick (algorithms/control/walking_controller.hpp):
-// standing (DS, both legs' 4 × 4 solves) and single support (the step mode's swing and stance legs),
-// on the simulator's initial pose. The control task adds the command gate (bench_firmware).
+// standing (DS, both legs' 4 × 4 solves), stepping in double support (a step after the first
+// touchdown, mid-DS) and single support (the step mode's swing and stance legs), on the simulator's
+// initial pose. The control task adds the command gate (bench_firmware).
 #include "algorithms/control/walking_controller.hpp"
 #include "host_sim/bench/bench_harness.hpp"
+
+#include <cstdio>
 
 namespace {
 
 dynamics::CassieFullModel g_model;
 dynamics::CassieConstraintGeometry g_geometry;
 control::WalkingConfig g_config;
-control::WalkingState g_stand, g_step;
+control::WalkingState g_stand, g_step, g_double;
 control::WalkingOutput g_out;
 control::WalkingInput g_in;
 
@@ -37,11 +40,25 @@ void setup() {
   for (int i = 0; i < 4000 && !(g_step.mode == control::WalkMode::kStep && g_step.domain == control::Domain::kSingleSupport); ++i) {
     control::walking_step(g_config, g_in, g_step, g_out);
   }
+  // A state in the step mode's double support after the first step (not the launch), mid-DS.
+  g_double = g_step;
+  for (int i = 0; i < 8000; ++i) {
+    const bool mid_ds = g_double.mode == control::WalkMode::kStep && g_double.domain == control::Domain::kDoubleSupport &&
+                        g_double.steps >= 1 && g_double.t_s - g_double.t_domain_s >= 0.5 * g_double.gait.ds_duration_s;
+    if (mid_ds) break;
+    control::walking_step(g_config, g_in, g_double, g_out);
+  }
 }
 
 void stand() {
   g_in.request = control::WalkRequest::kStand;
   control::WalkingState s = g_stand;
+  control::walking_step(g_config, g_in, s, g_out);
+  bench::keep(g_out.torque_Nm[3]);
+}
+void double_support() {
+  g_in.request = control::WalkRequest::kStep;
+  control::WalkingState s = g_double;
   control::walking_step(g_config, g_in, s, g_out);
   bench::keep(g_out.torque_Nm[3]);
 }
@@ -54,6 +71,7 @@ void single_support() {
 
 const bench::Case kCases[] = {
     {"control.walking_step_stand", stand},
+    {"control.walking_step_double_support", double_support},
     {"control.walking_step_single_support", single_support},
 };
 
@@ -61,5 +79,12 @@ const bench::Case kCases[] = {
 
 int main(int argc, char** argv) {
   setup();
-  return bench::run(argc, argv, kCases, 2);
+  const bool ss_ok = g_step.mode == control::WalkMode::kStep && g_step.domain == control::Domain::kSingleSupport;
+  const bool ds_ok = g_double.mode == control::WalkMode::kStep && g_double.domain == control::Domain::kDoubleSupport &&
+                     g_double.steps >= 1;
+  if (!ss_ok || !ds_ok) {
+    std::fprintf(stderr, "bench_walking: the step-mode states were not reached (SS %d, DS %d)\n", ss_ok, ds_ok);
+    return 1;
+  }
+  return bench::run(argc, argv, kCases, 3);
 }

@@ -184,36 +184,71 @@ struct LegMotorJacobians {
 constexpr cassie::LegJoint kMotorJoint[kMotorsPerLeg] = {cassie::kHipRoll, cassie::kHipYaw, cassie::kHipPitch,
                                                          cassie::kKnee, cassie::kFoot};
 
+// Each column from the joint's own pose (every leg joint of these models is a hinge on the foot's
+// chain): for joint j with world axis w = R_Wj a_j, ∂ω/∂θ_j = w and ∂p/∂θ_j = w × (p − p_j) —
+// the columns dynamics::point_jacobian builds, without the 3 × nv matrices or the pelvis's six.
 template <CassieModelKind kKind>
 void leg_motor_jacobians(const dynamics::CassieModel<kKind>& model, const dynamics::CassieConstraintGeometry& geometry,
                          const dynamics::TreeKinematics<double, CassieModelTraits<kKind>::kBodies>& kin,
                          LegMotorJacobians& out) {
-  constexpr int nv = CassieModelTraits<kKind>::kNv;
-  Eigen::Matrix<double, 3, nv> Jl, Ja;
+  using Traits = CassieModelTraits<kKind>;
   for (int side = 0; side < 2; ++side) {
     const int fb = foot_body<kKind>(side);
-    const dynamics::Vector3<double> origin = dynamics::Vector3<double>::Zero();
-    dynamics::point_jacobian(model, kin, fb, origin, Jl, Ja);
+    const Eigen::Vector3d& p_foot = kin.p_WB[fb];
+    auto column = [&](cassie::LegJoint joint, Eigen::Vector3d& lin, Eigen::Vector3d& ang) {
+      const int b = dynamics::cassie_body<kKind>(static_cast<cassie::LegSide>(side), Traits::leg_joint_of(joint));
+      ang = kin.R_WB[b] * model.bodies[b].axis;
+      lin = ang.cross(p_foot - kin.p_WB[b]);
+    };
     const Eigen::Vector3d d = kin.R_WB[fb] * geometry.sole_axis_foot[side];
-    const int it = leg_v_index<kKind>(side, cassie::kTarsus);
-    out.pitch_per_tarsus[side] = Eigen::Vector3d(Ja.col(it)).cross(d)(2);
-    out.foot_per_tarsus[side] = Jl.col(it);
+    Eigen::Vector3d lin_t, ang_t;
+    column(cassie::kTarsus, lin_t, ang_t);
+    out.pitch_per_tarsus[side] = ang_t.cross(d)(2);
+    out.foot_per_tarsus[side] = lin_t;
     if constexpr (kKind == CassieModelKind::kFull) {
-      out.foot_per_shin[side] = Jl.col(leg_v_index<kKind>(side, cassie::kShin));
+      Eigen::Vector3d ang_s;
+      column(cassie::kShin, out.foot_per_shin[side], ang_s);
     } else {
       out.foot_per_shin[side].setZero();
     }
     for (int m = 0; m < kMotorsPerLeg; ++m) {
-      const int iv = leg_v_index<kKind>(side, kMotorJoint[m]);
-      Eigen::Vector3d lin = Jl.col(iv), ang = Ja.col(iv);
+      Eigen::Vector3d lin, ang;
+      column(kMotorJoint[m], lin, ang);
       if (kMotorJoint[m] == cassie::kKnee) {
-        lin -= Jl.col(it);
-        ang -= Ja.col(it);
+        lin -= lin_t;
+        ang -= ang_t;
       }
       out.J_foot[side].col(m) = lin;
       out.J_pitch[side](0, m) = ang.cross(d)(2);
     }
   }
+}
+
+// The four hip and knee motor rates (or torques) of one leg for a task t: A u = t with
+// A = [J_foot(:, 0..3) (3 rows); e_1ᵀ (the hip yaw row)], over hip roll, hip yaw, hip pitch, knee.
+// The last row gives u_1 = t_3 at once; the rest is the 3 × 3 system M (u_0, u_2, u_3) =
+// t_0..2 − c_1 t_3 with M = [c_0 c_2 c_3] (c_k the columns of J_foot), solved by its adjugate,
+// M⁻¹ = [c_2 × c_3; c_3 × c_0; c_0 × c_2]ᵀ / det M. det A = det M (expansion along the last row).
+// False (u zero) if |det A| ≤ 1e-6 (the straight knee) or the result is not finite. The same
+// solution as a pivoted LU of A to rounding (tests/algorithms/control/test_walking_measurement.cpp).
+inline bool solve_hip_knee(const Eigen::Matrix<double, 3, kMotorsPerLeg>& J, const Eigen::Vector4d& t,
+                           Eigen::Vector4d& u) {
+  const Eigen::Vector3d c0 = J.col(0), c1 = J.col(1), c2 = J.col(2), c3 = J.col(3);
+  const Eigen::Vector3d r0 = c2.cross(c3), r1 = c3.cross(c0), r2 = c0.cross(c2);
+  const double det = c0.dot(r0);
+  if (!(std::fabs(det) > 1e-6)) {
+    u.setZero();
+    return false;
+  }
+  const Eigen::Vector3d b = t.head<3>() - c1 * t(3);
+  u << r0.dot(b) / det, t(3), r1.dot(b) / det, r2.dot(b) / det;
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(u(i))) {
+      u.setZero();
+      return false;
+    }
+  }
+  return true;
 }
 
 // ZYX Euler angles (roll φ, pitch θ, yaw ψ) of R = Rz(ψ) Ry(θ) Rx(φ).

@@ -122,7 +122,8 @@ void measure(const WalkingConfig& config, const StanceView& view, StanceMeasurem
   }
   undeflect_legs<double, kFull>(geometry, q, v, static_cast<FullV*>(nullptr));
   dynamics::TreeKinematics<double, kBodies> kin;
-  m.ok = dynamics::compute_kinematics(model, q, v, kin) == dynamics::KinematicsStatus::kOk;
+  // No bias accelerations: the outputs' rates and the Jacobians need poses and velocities only.
+  m.ok = dynamics::compute_poses_and_velocities(model, q, v, kin) == dynamics::KinematicsStatus::kOk;
   if (!m.ok) return;
   double rates[3];
   euler_zyx_rates(view.roll, view.pitch, view.w_B, rates);
@@ -180,23 +181,7 @@ bool measure_stance(const WalkingConfig& config, const WalkingInput& in, int sta
 namespace {
 
 bool solve_leg(const LegMotorJacobians& J, int side, const Eigen::Vector4d& t, Eigen::Vector4d& u) {
-  Eigen::Matrix4d A;
-  A.topRows<3>() = J.J_foot[side].leftCols<4>();
-  A.row(3) << 0.0, 1.0, 0.0, 0.0;
-  const Eigen::PartialPivLU<Eigen::Matrix4d> lu(A);
-  const double det = lu.determinant();
-  if (!(std::fabs(det) > 1e-6)) {
-    u.setZero();
-    return false;
-  }
-  u = lu.solve(t);
-  for (int i = 0; i < 4; ++i) {
-    if (!finite(u(i))) {
-      u.setZero();
-      return false;
-    }
-  }
-  return true;
+  return solve_hip_knee(J.J_foot[side], t, u);  // gait_outputs.hpp
 }
 
 // Divides by the foot motor's own sole-pitch gain ∂d_z/∂θ_foot, floored away from zero.

@@ -78,7 +78,8 @@ void undeflect_legs(const dynamics::CassieConstraintGeometry& geometry, Eigen::M
 }
 
 // y^a, ẏ^a (and ÿ^a if `a` and `ydd` are given) from the kinematics `kin` of the undeflected
-// configuration (q, v) (compute_kinematics on the output of undeflect_legs). Left stance.
+// configuration (q, v) (compute_kinematics on the output of undeflect_legs). Left stance. Without
+// accelerations only the poses and the velocities kin.v of the pelvis and the feet are read.
 // rp / rp_d / rp_dd: pelvis roll and pitch, their first and second time derivatives (DS only;
 // rp_dd may be null when ydd is).
 template <typename S, CassieModelKind kKind, bool kSingleSupport>

@@ -122,9 +122,11 @@ void measure(const WalkingConfig& config, const StanceView& view, StanceMeasurem
   }
   undeflect_legs<double, kFull>(geometry, q, v, static_cast<FullV*>(nullptr));
   dynamics::TreeKinematics<double, kBodies> kin;
-  // No bias accelerations: the outputs' rates and the Jacobians need poses and velocities only.
-  m.ok = dynamics::compute_poses_and_velocities(model, q, v, kin) == dynamics::KinematicsStatus::kOk;
+  m.ok = dynamics::compute_poses(model, q, kin) == dynamics::KinematicsStatus::kOk;
   if (!m.ok) return;
+  // Velocities of the bodies read below, the pelvis and the feet (no accelerations: the outputs'
+  // rates and the sole pitch rate); the other bodies' kin.v are not set.
+  for (const int b : {0, foot_body<kFull>(0), foot_body<kFull>(1)}) kin.v[b] = dynamics::body_velocity(model, kin, b, v);
   double rates[3];
   euler_zyx_rates(view.roll, view.pitch, view.w_B, rates);
   const double rp[2] = {view.roll, view.pitch};

@@ -189,6 +189,57 @@ KinematicsStatus compute_poses_and_velocities(const RigidBodyModel<B, Nq, Nv>& m
   return detail::kinematics_pass<false>(model, q, qd, kin);
 }
 
+// World direction R_WB a of a 1-DOF joint's axis a (a hinge about z: the third column).
+template <typename S>
+Vector3<S> joint_axis_W(const Body& body, const Matrix3<S>& R_WB) {
+  if (body.axis(0) == 0.0 && body.axis(1) == 0.0 && body.axis(2) == 1.0) return R_WB.col(2);
+  return R_WB * body.axis.template cast<S>();
+}
+
+// The velocity of body `b` alone (body coordinates, as kin.v[b]) from the poses of compute_poses
+// and q̇: the columns of point_jacobian at b's origin times q̇, summed over b's ancestors j,
+//   ω_W = Σ_j R_Wj s_ω q̇_j,   ṗ_W = Σ_j (R_Wj s_v + R_Wj s_ω × (p_b − p_j)) q̇_j,
+// then v_b = [R_Wbᵀ ω_W; R_Wbᵀ ṗ_W]. For the free root the sum is ω_W = R_W0 ω_0 and
+// ṗ_W = v_0 + ω_W × (p_b − p_0). The same velocity as the recursive pass to rounding, cheaper when a
+// few bodies' velocities are all that is needed (the walking controller reads the pelvis's and the
+// feet's: 3 of 17 bodies, 2 kHz).
+template <typename S, int B, int Nq, int Nv>
+SpatialVector<S> body_velocity(const RigidBodyModel<B, Nq, Nv>& model, const TreeKinematics<S, B>& kin, int b,
+                               const Eigen::Matrix<S, Nv, 1>& qd) {
+  Vector3<S> w_W = Vector3<S>::Zero();
+  Vector3<S> v_W = Vector3<S>::Zero();
+  const Vector3<S>& p_b = kin.p_WB[b];
+  int j = b;
+  for (int depth = 0; depth < B && j >= 0; ++depth) {
+    const Body& body = model.bodies[j];
+    const int iv = body.v_index;
+    switch (body.joint) {
+      case JointType::kRevolute: {
+        const Vector3<S> w_j = joint_axis_W(body, kin.R_WB[j]) * qd(iv);
+        w_W += w_j;
+        v_W += w_j.cross(p_b - kin.p_WB[j]);
+        break;
+      }
+      case JointType::kPrismatic:
+        v_W += joint_axis_W(body, kin.R_WB[j]) * qd(iv);
+        break;
+      case JointType::kFree: {
+        const Vector3<S> w_j = kin.R_WB[j] * Vector3<S>(qd(iv + 3), qd(iv + 4), qd(iv + 5));
+        w_W += w_j;
+        v_W += Vector3<S>(qd(iv), qd(iv + 1), qd(iv + 2)) + w_j.cross(p_b - kin.p_WB[j]);
+        break;
+      }
+      case JointType::kFixed:
+        break;
+    }
+    j = body.parent;
+  }
+  SpatialVector<S> v;
+  v.template head<3>() = kin.R_WB[b].transpose() * w_W;
+  v.template tail<3>() = kin.R_WB[b].transpose() * v_W;
+  return v;
+}
+
 // World-frame Jacobians of a point fixed on body `b` at r_B (body coordinates):
 //   ṗ_W = J_lin_W q̇,   ω_W = J_ang_W q̇.
 // Column of DOF k on an ancestor j with subspace column s = [s_ω; s_v] (j coordinates):

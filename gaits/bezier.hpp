@@ -23,6 +23,18 @@ constexpr double binomial(int n, int k) {
   return c;
 }
 
+// C(n, k) for n, k ≤ kBezierDegree.
+struct BinomialTable {
+  double c[kBezierDegree + 1][kBezierDegree + 1];
+  constexpr BinomialTable() : c{} {
+    for (int n = 0; n <= kBezierDegree; ++n) {
+      for (int k = 0; k <= n; ++k) c[n][k] = binomial(n, k);
+    }
+  }
+  constexpr const double* operator[](int n) const { return c[n]; }
+};
+constexpr BinomialTable kBinomial{};
+
 template <typename S>
 S clamp_phase(const S& s) {
   if (s < S(0.0)) return S(0.0);
@@ -31,16 +43,21 @@ S clamp_phase(const S& s) {
 }
 
 // Σ_{k=0}^{n} c_k b_{k,n}(s) for coefficients c[0..n] (n ≤ kBezierDegree), s already clamped.
+// The powers s^k and (1 − s)^k are formed once (2n products, not n² per call) and the binomials
+// come from a table: the 2 kHz controller evaluates 9 outputs and their rates every tick.
 template <typename S, typename C>
 S bernstein_sum(const C* c, int n, const S& s) {
-  S result = S(0.0);
+  if (n > kBezierDegree) n = kBezierDegree;
+  S s_pow[kBezierDegree + 1], t_pow[kBezierDegree + 1];  // s^k, (1 − s)^k
+  s_pow[0] = S(1.0);
+  t_pow[0] = S(1.0);
   const S one_minus = S(1.0) - s;
-  for (int k = 0; k <= n && k <= kBezierDegree; ++k) {
-    S term = S(binomial(n, k));
-    for (int i = 0; i < k; ++i) term = term * s;
-    for (int i = 0; i < n - k; ++i) term = term * one_minus;
-    result = result + term * c[k];
+  for (int k = 1; k <= n; ++k) {
+    s_pow[k] = s_pow[k - 1] * s;
+    t_pow[k] = t_pow[k - 1] * one_minus;
   }
+  S result = S(0.0);
+  for (int k = 0; k <= n; ++k) result = result + S(kBinomial[n][k]) * s_pow[k] * t_pow[n - k] * c[k];
   return result;
 }
 

@@ -61,6 +61,10 @@ SpatialVector<S> motion_subspace_column(const Body& body, const Matrix3<S>& R_WB
   return s;
 }
 
+// A joint axis exactly along the joint frame's z (every Cassie joint, cassie_models.hpp: MuJoCo's
+// convention), for which joint_placement and joint_axis_W take shortcuts.
+inline bool axis_is_unit_z(const Eigen::Vector3d& axis) { return axis(0) == 0.0 && axis(1) == 0.0 && axis(2) == 1.0; }
+
 // Placement of body `body` in its parent for joint configuration q (the body's own q entries).
 // Returns false for a free joint whose quaternion is (near) zero.
 template <typename S, typename QVector>
@@ -72,9 +76,8 @@ bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
       X.p_PC = body.X_PJ.p_PC.template cast<S>();
       return true;
     case JointType::kRevolute:
-      if (body.axis(0) == 0.0 && body.axis(1) == 0.0 && body.axis(2) == 1.0) {
-        // A hinge about the joint frame's z (every Cassie joint, cassie_models.hpp: MuJoCo's
-        // convention): R_PJ Rz(θ) = [c r0 + s r1, c r1 − s r0, r2] for the columns r_k of R_PJ,
+      if (axis_is_unit_z(body.axis)) {
+        // A hinge about z: R_PJ Rz(θ) = [c r0 + s r1, c r1 − s r0, r2] for the columns r_k of R_PJ,
         // 12 products instead of Rodrigues' matrix and a 3 × 3 product (the same rotation).
         using std::cos;
         using std::sin;
@@ -128,11 +131,11 @@ KinematicsStatus compute_poses(const RigidBodyModel<B, Nq, Nv>& model,
   return KinematicsStatus::kOk;
 }
 
-namespace detail {
-// The velocity pass, with (kWithBias) or without the velocity-product and bias accelerations.
-template <bool kWithBias, typename S, int B, int Nq, int Nv>
-KinematicsStatus kinematics_pass(const RigidBodyModel<B, Nq, Nv>& model, const Eigen::Matrix<S, Nq, 1>& q,
-                                 const Eigen::Matrix<S, Nv, 1>& qd, TreeKinematics<S, B>& kin) {
+// Poses, velocities and bias accelerations (see the file comment for the recursion).
+template <typename S, int B, int Nq, int Nv>
+KinematicsStatus compute_kinematics(const RigidBodyModel<B, Nq, Nv>& model,
+                                    const Eigen::Matrix<S, Nq, 1>& q,
+                                    const Eigen::Matrix<S, Nv, 1>& qd, TreeKinematics<S, B>& kin) {
   const KinematicsStatus status = compute_poses(model, q, kin);
   if (status != KinematicsStatus::kOk) return status;
   for (int i = 0; i < B && i < model.num_bodies; ++i) {
@@ -144,55 +147,34 @@ KinematicsStatus kinematics_pass(const RigidBodyModel<B, Nq, Nv>& model, const E
       const Vector3<S> v_lin_B = kin.R_WB[i].transpose() * v_lin_W;
       kin.v[i].template head<3>() = w_B;
       kin.v[i].template tail<3>() = v_lin_B;
-      if constexpr (kWithBias) {
-        kin.c[i].template head<3>().setZero();
-        kin.c[i].template tail<3>() = -w_B.cross(v_lin_B);
-        kin.a_bias[i] = kin.c[i];
-      }
+      kin.c[i].template head<3>().setZero();
+      kin.c[i].template tail<3>() = -w_B.cross(v_lin_B);
+      kin.a_bias[i] = kin.c[i];
       continue;
     }
     SpatialVector<S> v_parent = SpatialVector<S>::Zero();
     SpatialVector<S> a_parent = SpatialVector<S>::Zero();
     if (body.parent >= 0) {
       v_parent = motion_to_child(kin.X_parent[i], kin.v[body.parent]);
-      if constexpr (kWithBias) a_parent = motion_to_child(kin.X_parent[i], kin.a_bias[body.parent]);
+      a_parent = motion_to_child(kin.X_parent[i], kin.a_bias[body.parent]);
     }
     if (body.joint == JointType::kFixed) {
       kin.v[i] = v_parent;
-      if constexpr (kWithBias) kin.c[i].setZero();
+      kin.c[i].setZero();
     } else {
       const SpatialVector<S> v_joint = motion_subspace_column<S>(body, kin.R_WB[i], 0) * qd(iv);
       kin.v[i] = v_parent + v_joint;
-      if constexpr (kWithBias) kin.c[i] = cross_motion(kin.v[i], v_joint);
+      kin.c[i] = cross_motion(kin.v[i], v_joint);
     }
-    if constexpr (kWithBias) kin.a_bias[i] = a_parent + kin.c[i];
+    kin.a_bias[i] = a_parent + kin.c[i];
   }
   return KinematicsStatus::kOk;
-}
-}  // namespace detail
-
-// Poses, velocities and bias accelerations (see the file comment for the recursion).
-template <typename S, int B, int Nq, int Nv>
-KinematicsStatus compute_kinematics(const RigidBodyModel<B, Nq, Nv>& model,
-                                    const Eigen::Matrix<S, Nq, 1>& q,
-                                    const Eigen::Matrix<S, Nv, 1>& qd, TreeKinematics<S, B>& kin) {
-  return detail::kinematics_pass<true>(model, q, qd, kin);
-}
-
-// Poses and velocities only: kin.c and kin.a_bias are left as they were (not valid). Enough for
-// positions, velocities and Jacobians — everything but the bias accelerations (J̇ q̇) — at half
-// the velocity pass's cost (the walking controller's outputs and rates, 2 kHz).
-template <typename S, int B, int Nq, int Nv>
-KinematicsStatus compute_poses_and_velocities(const RigidBodyModel<B, Nq, Nv>& model,
-                                              const Eigen::Matrix<S, Nq, 1>& q,
-                                              const Eigen::Matrix<S, Nv, 1>& qd, TreeKinematics<S, B>& kin) {
-  return detail::kinematics_pass<false>(model, q, qd, kin);
 }
 
 // World direction R_WB a of a 1-DOF joint's axis a (a hinge about z: the third column).
 template <typename S>
 Vector3<S> joint_axis_W(const Body& body, const Matrix3<S>& R_WB) {
-  if (body.axis(0) == 0.0 && body.axis(1) == 0.0 && body.axis(2) == 1.0) return R_WB.col(2);
+  if (axis_is_unit_z(body.axis)) return R_WB.col(2);
   return R_WB * body.axis.template cast<S>();
 }
 

@@ -66,9 +66,10 @@ SpatialVector<S> motion_subspace_column(const Body& body, const Matrix3<S>& R_WB
 inline bool axis_is_unit_z(const Eigen::Vector3d& axis) { return axis(0) == 0.0 && axis(1) == 0.0 && axis(2) == 1.0; }
 
 // Placement of body `body` in its parent for joint configuration q (the body's own q entries).
-// Returns false for a free joint whose quaternion is (near) zero.
+// Returns false for a free joint whose quaternion is (near) zero. Always inlined (into the pose
+// pass: a call per body cost ~20 instructions of ~300).
 template <typename S, typename QVector>
-bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
+EIGEN_ALWAYS_INLINE bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
   const int iq = body.q_index;
   switch (body.joint) {
     case JointType::kFixed:
@@ -124,8 +125,10 @@ KinematicsStatus compute_poses(const RigidBodyModel<B, Nq, Nv>& model,
       kin.R_WB[i] = kin.X_parent[i].R_PC;
       kin.p_WB[i] = kin.X_parent[i].p_PC;
     } else {
-      kin.R_WB[i] = kin.R_WB[body.parent] * kin.X_parent[i].R_PC;
-      kin.p_WB[i] = kin.p_WB[body.parent] + kin.R_WB[body.parent] * kin.X_parent[i].p_PC;
+      // noalias: the products are written in place (no temporary; the operands are other bodies').
+      kin.R_WB[i].noalias() = kin.R_WB[body.parent] * kin.X_parent[i].R_PC;
+      kin.p_WB[i] = kin.p_WB[body.parent];
+      kin.p_WB[i].noalias() += kin.R_WB[body.parent] * kin.X_parent[i].p_PC;
     }
   }
   return KinematicsStatus::kOk;
@@ -171,9 +174,10 @@ KinematicsStatus compute_kinematics(const RigidBodyModel<B, Nq, Nv>& model,
   return KinematicsStatus::kOk;
 }
 
-// World direction R_WB a of a 1-DOF joint's axis a (a hinge about z: the third column).
+// World direction R_WB a of a 1-DOF joint's axis a (a hinge about z: the third column). Always
+// inlined: a call per joint of body_velocity cost as much as the arithmetic (callgrind).
 template <typename S>
-Vector3<S> joint_axis_W(const Body& body, const Matrix3<S>& R_WB) {
+EIGEN_ALWAYS_INLINE Vector3<S> joint_axis_W(const Body& body, const Matrix3<S>& R_WB) {
   if (axis_is_unit_z(body.axis)) return R_WB.col(2);
   return R_WB * body.axis.template cast<S>();
 }

@@ -68,7 +68,18 @@ int run(int argc, char** argv, const Case* cases, int count) {
       batch *= 2;
       elapsed = seconds_since(start);
     }
-    std::printf("BENCH %s us_per_call=%.3f calls=%ld\n", bench_case.name, 1e6 * elapsed / calls, calls);
+    // Worst case: calls timed one by one (the clock reads are not in the mean), at most as many as
+    // the mean took (≤ 0.3 s more).
+    const int worst_calls = calls < kWorstCalls ? static_cast<int>(calls) : kWorstCalls;
+    double worst = 0.0;
+    for (int i = 0; i < worst_calls; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      bench_case.run_once();
+      const double dt = seconds_since(t0);
+      worst = dt > worst ? dt : worst;
+    }
+    std::printf("BENCH %s us_per_call=%.3f calls=%ld worst_us=%.3f of %d\n", bench_case.name, 1e6 * elapsed / calls,
+                calls, 1e6 * worst, worst_calls);
   }
   return 0;
 }

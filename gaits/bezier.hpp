@@ -43,21 +43,20 @@ S clamp_phase(const S& s) {
 }
 
 // Σ_{k=0}^{n} c_k b_{k,n}(s) for coefficients c[0..n] (n ≤ kBezierDegree), s already clamped.
-// The powers s^k and (1 − s)^k are formed once (2n products, not n² per call) and the binomials
-// come from a table: the 2 kHz controller evaluates 9 outputs and their rates every tick.
+// The binomials come from a table (the 2 kHz controller evaluates 9 outputs and their rates every
+// tick); each term's products are formed in the same order as C(n, k) s^k (1 − s)^(n−k) written
+// out, so that the values are those of the plain formula to the last bit.
 template <typename S, typename C>
 S bernstein_sum(const C* c, int n, const S& s) {
   if (n > kBezierDegree) n = kBezierDegree;
-  S s_pow[kBezierDegree + 1], t_pow[kBezierDegree + 1];  // s^k, (1 − s)^k
-  s_pow[0] = S(1.0);
-  t_pow[0] = S(1.0);
-  const S one_minus = S(1.0) - s;
-  for (int k = 1; k <= n; ++k) {
-    s_pow[k] = s_pow[k - 1] * s;
-    t_pow[k] = t_pow[k - 1] * one_minus;
-  }
   S result = S(0.0);
-  for (int k = 0; k <= n; ++k) result = result + S(kBinomial[n][k]) * s_pow[k] * t_pow[n - k] * c[k];
+  const S one_minus = S(1.0) - s;
+  for (int k = 0; k <= n; ++k) {
+    S term = S(kBinomial[n][k]);
+    for (int i = 0; i < k; ++i) term = term * s;
+    for (int i = 0; i < n - k; ++i) term = term * one_minus;
+    result = result + term * c[k];
+  }
   return result;
 }
 

@@ -61,10 +61,15 @@ SpatialVector<S> motion_subspace_column(const Body& body, const Matrix3<S>& R_WB
   return s;
 }
 
+// A joint axis exactly along the joint frame's z (every Cassie joint, cassie_models.hpp: MuJoCo's
+// convention), for which joint_placement and joint_axis_W take shortcuts.
+inline bool axis_is_unit_z(const Eigen::Vector3d& axis) { return axis(0) == 0.0 && axis(1) == 0.0 && axis(2) == 1.0; }
+
 // Placement of body `body` in its parent for joint configuration q (the body's own q entries).
-// Returns false for a free joint whose quaternion is (near) zero.
+// Returns false for a free joint whose quaternion is (near) zero. Always inlined (into the pose
+// pass: a call per body cost ~20 instructions of ~300).
 template <typename S, typename QVector>
-bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
+EIGEN_ALWAYS_INLINE bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
   const int iq = body.q_index;
   switch (body.joint) {
     case JointType::kFixed:
@@ -72,8 +77,24 @@ bool joint_placement(const Body& body, const QVector& q, Pose<S>& X) {
       X.p_PC = body.X_PJ.p_PC.template cast<S>();
       return true;
     case JointType::kRevolute:
-      X.R_PC = body.X_PJ.R_PC.template cast<S>() *
-               rotation_about_axis<S>(body.axis, S(q(iq)) - S(body.q_offset));
+      if (axis_is_unit_z(body.axis)) {
+        // A hinge about z: R_PJ Rz(θ) = [c r0 + s r1, c r1 − s r0, r2] for the columns r_k of R_PJ,
+        // 12 products instead of Rodrigues' matrix and a 3 × 3 product (the same rotation).
+        using std::cos;
+        using std::sin;
+        const S angle = S(q(iq)) - S(body.q_offset);
+        const S c = cos(angle);
+        const S s = sin(angle);
+        const Eigen::Matrix3d& R = body.X_PJ.R_PC;
+        for (int r = 0; r < 3; ++r) {
+          X.R_PC(r, 0) = c * R(r, 0) + s * R(r, 1);
+          X.R_PC(r, 1) = c * R(r, 1) - s * R(r, 0);
+          X.R_PC(r, 2) = S(R(r, 2));
+        }
+      } else {
+        X.R_PC = body.X_PJ.R_PC.template cast<S>() *
+                 rotation_about_axis<S>(body.axis, S(q(iq)) - S(body.q_offset));
+      }
       X.p_PC = body.X_PJ.p_PC.template cast<S>();
       return true;
     case JointType::kPrismatic:
@@ -104,8 +125,10 @@ KinematicsStatus compute_poses(const RigidBodyModel<B, Nq, Nv>& model,
       kin.R_WB[i] = kin.X_parent[i].R_PC;
       kin.p_WB[i] = kin.X_parent[i].p_PC;
     } else {
-      kin.R_WB[i] = kin.R_WB[body.parent] * kin.X_parent[i].R_PC;
-      kin.p_WB[i] = kin.p_WB[body.parent] + kin.R_WB[body.parent] * kin.X_parent[i].p_PC;
+      // noalias: the products are written in place (no temporary; the operands are other bodies').
+      kin.R_WB[i].noalias() = kin.R_WB[body.parent] * kin.X_parent[i].R_PC;
+      kin.p_WB[i] = kin.p_WB[body.parent];
+      kin.p_WB[i].noalias() += kin.R_WB[body.parent] * kin.X_parent[i].p_PC;
     }
   }
   return KinematicsStatus::kOk;
@@ -149,6 +172,58 @@ KinematicsStatus compute_kinematics(const RigidBodyModel<B, Nq, Nv>& model,
     kin.a_bias[i] = a_parent + kin.c[i];
   }
   return KinematicsStatus::kOk;
+}
+
+// World direction R_WB a of a 1-DOF joint's axis a (a hinge about z: the third column). Always
+// inlined: a call per joint of body_velocity cost as much as the arithmetic (callgrind).
+template <typename S>
+EIGEN_ALWAYS_INLINE Vector3<S> joint_axis_W(const Body& body, const Matrix3<S>& R_WB) {
+  if (axis_is_unit_z(body.axis)) return R_WB.col(2);
+  return R_WB * body.axis.template cast<S>();
+}
+
+// The velocity of body `b` alone (body coordinates, as kin.v[b]) from the poses of compute_poses
+// and q̇: the columns of point_jacobian at b's origin times q̇, summed over b's ancestors j,
+//   ω_W = Σ_j R_Wj s_ω q̇_j,   ṗ_W = Σ_j (R_Wj s_v + R_Wj s_ω × (p_b − p_j)) q̇_j,
+// then v_b = [R_Wbᵀ ω_W; R_Wbᵀ ṗ_W]. For the free root the sum is ω_W = R_W0 ω_0 and
+// ṗ_W = v_0 + ω_W × (p_b − p_0). The same velocity as the recursive pass to rounding, cheaper when a
+// few bodies' velocities are all that is needed (the walking controller reads the pelvis's and the
+// feet's: 3 of 17 bodies, 2 kHz).
+template <typename S, int B, int Nq, int Nv>
+SpatialVector<S> body_velocity(const RigidBodyModel<B, Nq, Nv>& model, const TreeKinematics<S, B>& kin, int b,
+                               const Eigen::Matrix<S, Nv, 1>& qd) {
+  Vector3<S> w_W = Vector3<S>::Zero();
+  Vector3<S> v_W = Vector3<S>::Zero();
+  const Vector3<S>& p_b = kin.p_WB[b];
+  int j = b;
+  for (int depth = 0; depth < B && j >= 0; ++depth) {
+    const Body& body = model.bodies[j];
+    const int iv = body.v_index;
+    switch (body.joint) {
+      case JointType::kRevolute: {
+        const Vector3<S> w_j = joint_axis_W(body, kin.R_WB[j]) * qd(iv);
+        w_W += w_j;
+        v_W += w_j.cross(p_b - kin.p_WB[j]);
+        break;
+      }
+      case JointType::kPrismatic:
+        v_W += joint_axis_W(body, kin.R_WB[j]) * qd(iv);
+        break;
+      case JointType::kFree: {
+        const Vector3<S> w_j = kin.R_WB[j] * Vector3<S>(qd(iv + 3), qd(iv + 4), qd(iv + 5));
+        w_W += w_j;
+        v_W += Vector3<S>(qd(iv), qd(iv + 1), qd(iv + 2)) + w_j.cross(p_b - kin.p_WB[j]);
+        break;
+      }
+      case JointType::kFixed:
+        break;
+    }
+    j = body.parent;
+  }
+  SpatialVector<S> v;
+  v.template head<3>() = kin.R_WB[b].transpose() * w_W;
+  v.template tail<3>() = kin.R_WB[b].transpose() * v_W;
+  return v;
 }
 
 // World-frame Jacobians of a point fixed on body `b` at r_B (body coordinates):

@@ -158,7 +158,9 @@ TEST(Walking, StandingSurvivesASidewaysPush) {
 namespace {
 
 // Stand 2 s, then SB to "step" (radio channel 9 = +1), optionally a forward stick (channel 0).
-host_sim::Scenario stepping(double duration_s, double forward_stick, double forward_at_s) {
+// Stepping from 2 s; at `command_at_s` the stick `stick` on radio channel `channel` (0 LV forward,
+// 1 LH lateral, positive = left).
+host_sim::Scenario stepping(double duration_s, double stick, double command_at_s, int channel) {
   host_sim::Scenario s = standing(duration_s);
   s.name = "walking_test_step";
   s.imu_noise = true;
@@ -170,10 +172,10 @@ host_sim::Scenario stepping(double duration_s, double forward_stick, double forw
   e.time_s = 2.0;
   e.value = 1.0;
   s.radio_events.push_back(e);
-  if (forward_stick != 0.0) {
-    e.time_s = forward_at_s;
-    e.channel = 0;
-    e.value = forward_stick;
+  if (stick != 0.0) {
+    e.time_s = command_at_s;
+    e.channel = channel;
+    e.value = stick;
     s.radio_events.push_back(e);
   }
   return s;
@@ -196,10 +198,10 @@ bool pelvis_xy_at(const Log& log, double t, double* x, double* y) {
 }  // namespace
 
 TEST(Walking, StepsInPlaceForTenSecondsWithoutAFall) {
-  // Seed 1 of the step-in-place statistics in docs/walking.md (of seeds 1–8, 6 step the whole 12 s
-  // and two fall, at 8.4 and 13.2 s): the gait is not yet robust, this test keeps it from getting worse.
-  // Under the sanitisers 4.5 s: the launch ends at 2.8 s, then a step every 0.43 s.
-  const host_sim::RunResult r = run_closed_loop(stepping(kSanitized ? 4.5 : 12.0, 0.0, 0.0));
+  // Seed 1 of the step-in-place statistics in docs/walking.md (the full-model gait: 16 of 16 seeds
+  // step the whole 12 s; the simple-model gait 6 of 8). Under the sanitisers 4.5 s: the launch ends
+  // at 2.8 s, then a step every 0.43 s.
+  const host_sim::RunResult r = run_closed_loop(stepping(kSanitized ? 4.5 : 12.0, 0.0, 0.0, 0));
   CHECK_FALSE(r.fell);
   CHECK(r.supervisor.mode == fw::Mode::kRun);
   CHECK(r.walking.steps >= (kSanitized ? 3u : 20u));
@@ -208,9 +210,9 @@ TEST(Walking, StepsInPlaceForTenSecondsWithoutAFall) {
 
 TEST(Walking, ForwardCommandWalksForward) {
   // Half stick (0.3 m/s with vx_max 0.6) from 4 s; the average over 6–11 s is the 0.2–0.4 m/s
-  // on this seed (0.24). Across seeds 1–8 it is 0.06–0.24 and two of eight fall (docs/walking.md).
+  // (full-model gait, seeds 1–16: 0.25–0.29 m/s, none falls; docs/walking.md).
   if (kSanitized) return;  // 12 s of simulation: the plain build only
-  host_sim::Scenario s = stepping(11.5, 0.5, 4.0);
+  host_sim::Scenario s = stepping(11.5, 0.5, 4.0, 0);
   s.log_decimation = 20;
   std::string text;
   const host_sim::RunResult r = run_closed_loop(s, &text);
@@ -221,4 +223,24 @@ TEST(Walking, ForwardCommandWalksForward) {
   CHECK(pelvis_xy_at(log, 11.0, &x1, &y1));
   const double vx = (x1 - x0) / 5.0;
   CHECK_TEXT(vx > 0.2 && vx < 0.4, ("average forward speed " + std::to_string(vx) + " m/s").c_str());
+}
+
+TEST(Walking, LateralCommandMovesSideways) {
+  // Full stick left (0.1 m/s) from 5 s; the average over 7–11 s is towards the left without a fall
+  // (full-model gait, seeds 1–16: 0.19–0.27 m/s, twice the command, none falls; docs/walking.md),
+  // and the forward drift stays small beside it.
+  if (kSanitized) return;  // 11.5 s of simulation: the plain build only
+  host_sim::Scenario s = stepping(11.5, 1.0, 5.0, 1);
+  s.log_decimation = 20;
+  std::string text;
+  const host_sim::RunResult r = run_closed_loop(s, &text);
+  CHECK_FALSE(r.fell);
+  const Log log = parse(text);
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  CHECK(pelvis_xy_at(log, 7.0, &x0, &y0));
+  CHECK(pelvis_xy_at(log, 11.0, &x1, &y1));
+  const double vy = (y1 - y0) / 4.0;
+  CHECK_TEXT(vy > 0.05 && vy < 0.4, ("average lateral speed " + std::to_string(vy) + " m/s").c_str());
+  CHECK_TEXT(std::fabs(vy) > std::fabs((x1 - x0) / 4.0),
+             ("forward drift " + std::to_string((x1 - x0) / 4.0) + " m/s").c_str());
 }

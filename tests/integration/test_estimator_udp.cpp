@@ -1,7 +1,7 @@
-// The estimator in the loop over Agility's UDP protocol: build/host/cassie-fw-udp against
-// build/host/cassie-sim in lockstep over 127.0.0.1, the firmware logging its estimate
-// (--estimate-log) and the simulator its truth (--truth-log), both under the frame's source tick,
-// compared tick by tick. A lockstep simulator runs as fast as the two processes let it (here
+// The estimator in the loop over Agility's UDP protocol (and, last, the walking firmware over it):
+// build/host/cassie-fw-udp against build/host/cassie-sim in lockstep over 127.0.0.1, the firmware
+// logging its estimate (--estimate-log) and the simulator its truth (--truth-log), both under the
+// frame's source tick, compared tick by tick. A lockstep simulator runs as fast as the two processes let it (here
 // anywhere from a tenth to twice real time), so an estimator timed by the wall clock integrates the
 // IMU with the wrong Δt; timed by the frame count it does not.
 //
@@ -141,19 +141,25 @@ struct Comparison {
   double sim_steps = 0.0;
 };
 
-// Runs the pair for `seconds` of lockstep ticks with the extra server arguments, compares the
-// estimate with the truth at the same ticks up to `window_s`.
-Comparison run_and_compare(const std::vector<std::string>& sim_extra, double seconds, double window_s) {
+struct PairRun {
+  std::string truth, estimate;  // the simulator's truth log, the firmware's estimate log
+  double wall_s = 0.0;
+};
+
+// Runs build/host/cassie-sim (server arguments `sim_args`) against build/host/cassie-fw-udp for
+// `seconds` of lockstep ticks over 127.0.0.1; both must exit cleanly.
+PairRun run_pair(const std::vector<std::string>& sim_args, double seconds) {
   static uint16_t last_port = static_cast<uint16_t>(40000 + getpid() % 10000);
   const uint16_t sim_port = free_port(last_port);
   const uint16_t fw_port = free_port(sim_port);
   last_port = fw_port;
-  const std::string truth = temp_path("truth.txt"), estimate = temp_path("estimate.txt");
+  PairRun run;
+  run.truth = temp_path("truth.txt");
+  run.estimate = temp_path("estimate.txt");
   const std::string sim_out = temp_path("sim.txt"), fw_out = temp_path("fw.txt");
-  g_files.insert(g_files.end(), {truth, estimate, sim_out, fw_out});
-  std::vector<std::string> s = {"-p", std::to_string(sim_port), "--idle-exit", "10", "--truth-log", truth,
-                                "--set", "estop 0"};
-  s.insert(s.end(), sim_extra.begin(), sim_extra.end());
+  g_files.insert(g_files.end(), {run.truth, run.estimate, sim_out, fw_out});
+  std::vector<std::string> s = {"-p", std::to_string(sim_port), "--idle-exit", "10", "--truth-log", run.truth};
+  s.insert(s.end(), sim_args.begin(), sim_args.end());
   const pid_t sim = spawn(program("CASSIE_SIM_BIN", "build/host/cassie-sim"), s, sim_out);
   CHECK(sim > 0);
   for (int i = 0; i < 4000 && read_text(sim_out).find("waiting for input") == std::string::npos; ++i) {
@@ -162,18 +168,29 @@ Comparison run_and_compare(const std::vector<std::string>& sim_extra, double sec
   const auto start = std::chrono::steady_clock::now();
   const pid_t fw = spawn(program("CASSIE_FW_UDP_BIN", "build/host/cassie-fw-udp"),
                          {"-p", std::to_string(sim_port), "-c", std::to_string(fw_port), "-d", std::to_string(seconds),
-                          "-t", "100000", "-q", "--estimate-log", estimate},
+                          "-t", "100000", "-q", "--estimate-log", run.estimate},
                          fw_out);
   CHECK(fw > 0);
   const bool fw_ok = wait_exit(fw, 120.0);
-  Comparison c;
-  c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(sim, SIGTERM);
   const bool sim_ok = wait_exit(sim, 10.0);
   CHECK_TEXT(fw_ok, read_text(fw_out).c_str());
   CHECK_TEXT(sim_ok, read_text(sim_out).c_str());
+  return run;
+}
 
+// Runs the pair for `seconds` of lockstep ticks with the drives torque-off (`estop 0`) and the extra
+// server arguments, compares the estimate with the truth at the same ticks up to `window_s`.
+Comparison run_and_compare(const std::vector<std::string>& sim_extra, double seconds, double window_s) {
+  std::vector<std::string> args = {"--set", "estop 0"};
+  args.insert(args.end(), sim_extra.begin(), sim_extra.end());
+  const PairRun run = run_pair(args, seconds);
+  Comparison c;
+  c.wall_s = run.wall_s;
+  const std::string& truth = run.truth;
+  const std::string& estimate = run.estimate;
   const std::map<uint32_t, Pose> truth_poses = read_poses(truth);
   const std::map<uint32_t, Pose> estimates = read_poses(estimate);
   c.sim_steps = static_cast<double>(truth_poses.size());
@@ -247,4 +264,37 @@ TEST(EstimatorUdp, LockstepEstimateTracksTheSimulatorTruthWithLostRepliesAndAMis
   CHECK(clean.velocity_rms_m_s < 0.02);
   CHECK(lossy.tilt_max_deg < 0.1);
   CHECK(lossy.velocity_rms_m_s < 0.02);
+}
+
+// The walking firmware over the protocol (issue 20): cassie-fw-udp against cassie-sim in lockstep,
+// the server playing a stepping scenario (stand 2 s, then SB step; seed 1, IMU noise, no hold), for
+// 7 s: 5 s of stepping. No fall (pelvis above 0.7 m, tilt below 0.5 rad, the controller's own fall
+// latch is 0.8 rad), and the pelvis sways sideways as stepping does (standing moves it by millimetres).
+TEST(EstimatorUdp, WalkingFirmwareStepsFiveSecondsAgainstTheSimServer) {
+  const std::string scenario = temp_path("stepping.scn");
+  g_files.push_back(scenario);
+  {
+    std::ofstream out(scenario);
+    out << "seed 1\nhold_pelvis off\nimu_noise on\nradio 0 9 0\nradio 2.0 9 1\n";
+  }
+  const PairRun run = run_pair({"--scenario", scenario}, 7.0);
+  const std::map<uint32_t, Pose> truth = read_poses(run.truth);
+  double z_min = 10.0, tilt_max = 0.0, y_min = 10.0, y_max = -10.0;
+  for (const auto& [tick, pose] : truth) {
+    double z[3];
+    z_axis(pose.q, z);
+    z_min = std::fmin(z_min, pose.p[2]);
+    tilt_max = std::fmax(tilt_max, std::acos(std::fmin(1.0, z[2])));
+    if (tick > 3.0 * 2000.0) {  // stepping, after the launch
+      y_min = std::fmin(y_min, pose.p[1]);
+      y_max = std::fmax(y_max, pose.p[1]);
+    }
+  }
+  std::printf("\n  UDP walking, lockstep, 7 s (5 s stepping): %zu steps in %.2f s wall; pelvis min %.3f m, tilt max "
+              "%.1f deg, lateral sway %.3f m\n",
+              truth.size(), run.wall_s, z_min, tilt_max * 180.0 / M_PI, y_max - y_min);
+  CHECK(truth.size() > 13900);
+  CHECK(z_min > 0.7);
+  CHECK(tilt_max < 0.5);
+  CHECK(y_max - y_min > 0.02);
 }

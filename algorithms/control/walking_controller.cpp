@@ -1,6 +1,5 @@
 #include "algorithms/control/walking_controller.hpp"
 
-#include <Eigen/LU>
 #include <cmath>
 
 namespace control {

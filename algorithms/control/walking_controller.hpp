@@ -16,7 +16,8 @@
 //   kStep    stepping: each step is DS (duration T_ds, time based) then SS on the same stance leg
 //            until the swing foot's contact (classifier), the stance leg alternating. A velocity
 //            command of zero is stepping in place; any other is walking. A stand request while
-//            stepping ends the current step and returns to kStand at the next touchdown.
+//            stepping is a stop: the command goes to zero, and kStand begins at the touchdown of a
+//            stopping step that leaves the feet side by side (WalkingConfig::stop_*).
 //   kDamp    joint damping only (the operator's "null" switch position): τ = −d q̇.
 //
 // How the outputs become torques (Y⁻¹). Y is ∂y^a/∂θ_m with the pelvis orientation held (it is
@@ -197,8 +198,8 @@ struct WalkingState {
   double stand_start[gaits::kDsOutputs] = {};
   double stand_start_rate[gaits::kDsOutputs] = {};  // output rates when a stop entered standing
   double stand_com_offset[2] = {0.0, 0.0};
-  double ss_roll_pitch[2] = {0.0, 0.0};
-  double launch_s = 0.0;                 // > 0 while the first step's DS is held (launch)  // SS pelvis roll and pitch targets (stance frame)
+  double ss_roll_pitch[2] = {0.0, 0.0};  // SS pelvis roll and pitch targets (stance frame)
+  double launch_s = 0.0;                 // > 0 while the first step's DS is held (launch)
   double last_y_desired[kMaxOutputs] = {}, last_dy_desired[kMaxOutputs] = {};
   int last_num_outputs = 0;
   bool stop_requested = false;

@@ -251,7 +251,20 @@ void start_transition(WalkingState& state, const WalkingConfig& config, int n, c
   (void)config;
 }
 
-void enter_stand(WalkingState& state, const StanceMeasurement& m, bool keep_rates) {
+// Standing's height and pelvis pitch: the library's (0, 0) gait's mid-DS values (or the configured
+// height, and level), looked up once here rather than every tick.
+void stand_targets(const WalkingConfig& config, WalkingState& state) {
+  gaits::GaitLibraryEntry g;
+  const bool valid =
+      gaits::interpolate_gait(*config.library, 0.0, 0.0, g) != gaits::GaitInterpolationStatus::kInvalidLibrary;
+  state.stand_height_m = config.stand_com_height_m > 0.0 ? config.stand_com_height_m
+                         : valid                         ? gaits::bezier_value(g.alpha_ds[2], 0.5)
+                                                         : 0.8;
+  state.stand_pitch_rad = valid && config.stand_use_gait_pitch ? gaits::bezier_value(g.alpha_ds[5], 0.5) : 0.0;
+}
+
+void enter_stand(const WalkingConfig& config, WalkingState& state, const StanceMeasurement& m, bool keep_rates) {
+  stand_targets(config, state);
   state.mode = WalkMode::kStand;
   state.domain = Domain::kDoubleSupport;
   state.stance = 0;
@@ -282,14 +295,6 @@ bool feet_can_stand(const WalkingConfig& config, const StanceMeasurement& m) {
          width < config.stop_max_width_m;
 }
 
-double stand_height(const WalkingConfig& config) {
-  if (config.stand_com_height_m > 0.0) return config.stand_com_height_m;
-  gaits::GaitLibraryEntry g;
-  if (gaits::interpolate_gait(*config.library, 0.0, 0.0, g) == gaits::GaitInterpolationStatus::kInvalidLibrary) {
-    return 0.8;
-  }
-  return gaits::bezier_value(g.alpha_ds[2], 0.5);
-}
 
 }  // namespace
 
@@ -377,7 +382,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   // ---- mode and domain switching ----
   if (state.mode == WalkMode::kInactive || state.mode == WalkMode::kDamp) {
     const bool from_damp = state.mode == WalkMode::kDamp;
-    enter_stand(state, m, false);
+    enter_stand(config, state, m, false);
     if (!from_damp) state.t_mode_s = 0.0;  // the start-up torque ramp runs from reset
   }
   if (state.mode == WalkMode::kStand && in.request == WalkRequest::kStep &&
@@ -477,7 +482,7 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
           make_view(in, 0, view);
           measure(config, view, m);
           if (!m.ok) return;
-          enter_stand(state, m, true);
+          enter_stand(config, state, m, true);
         } else {
           state.domain = Domain::kDoubleSupport;
           state.t_domain_s = state.t_s;
@@ -498,17 +503,12 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
   if (state.mode == WalkMode::kStand) {
     // Standing: p̄_com over the midpoint of the feet (both feet's origins), the library's standing
     // height, zero stance hip yaw, level roll, the gait's DS pitch; reached from the pose at entry.
-    gaits::GaitLibraryEntry g0;
-    double pitch = 0.0;
-    if (gaits::interpolate_gait(*config.library, 0.0, 0.0, g0) != gaits::GaitInterpolationStatus::kInvalidLibrary) {
-      pitch = config.stand_use_gait_pitch ? gaits::bezier_value(g0.alpha_ds[5], 0.5) : 0.0;
-    }
     const Vec3 mid = -0.5 * (m.r_foot[0] + m.r_foot[1]);  // p̄_com − midpoint
     const Vec3 to_left = -m.r_foot[0];                    // p̄_com − p_L
     // The whole-body centre of mass (not p̄_com) goes over the feet's midpoint.
     const double target[gaits::kDsOutputs] = {to_left(0) - mid(0) - state.stand_com_offset[0],
-                                              to_left(1) - mid(1) - state.stand_com_offset[1], stand_height(config),
-                                              0.0, 0.0, pitch};
+                                              to_left(1) - mid(1) - state.stand_com_offset[1], state.stand_height_m,
+                                              0.0, 0.0, state.stand_pitch_rad};
     double sigma, dsigma;
     const double T = config.stand_settle_s > 0.0 ? config.stand_settle_s : 1.0;
     smoothstep((state.t_s - state.t_mode_s) / T, &sigma, &dsigma);
@@ -554,20 +554,22 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
       }
     }
     double dp_view[2] = {dp[0], state.stance == 1 ? -dp[1] : dp[1]};
+    // The linear inverted pendulum's time constant T_c = sqrt(h/g), and p̄_com's rate relative to the
+    // stance foot (stance frame): the estimator's pelvis velocity when it is valid — with the stance
+    // foot fixed it is d(p̄_com − p_st)/dt up to the pelvis rotation — rather than the kinematic
+    // output rate, which carries every joint-velocity spike of the touchdown. Read in SS by the
+    // capture offset and the stopping step.
+    const double Tc = ss ? std::sqrt(y_des[2] > 0.1 ? y_des[2] / config.gravity_mps2 : 0.08) : 0.0;
+    double rate[2] = {dy[0], dy[1]};
+    if (ss && config.capture_use_estimate && v_ok) {
+      rate[0] = in.v_H_m_s[0];
+      rate[1] = state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1];
+    }
     if (ss) {
-      // Within the step: the capture offset of p̄_com's deviation from the plan (linear inverted
-      // pendulum, T_c = sqrt(h/g)), so that a step that started off its orbit ends under its COM:
-      // Δp += k_c (e + T_c ė) of p̄_com − p_st (x, y), stance frame, measured each tick.
-      const double Tc = std::sqrt(y_des[2] > 0.1 ? y_des[2] / config.gravity_mps2 : 0.08);
+      // Within the step: the capture offset of p̄_com's deviation from the plan, so that a step that
+      // started off its orbit ends under its COM: Δp += k_c (e + T_c ė) of p̄_com − p_st (x, y),
+      // stance frame, measured each tick.
       const double a = config.capture_filter_s > config.tick_s ? config.tick_s / config.capture_filter_s : 1.0;
-      // The rate: the estimator's pelvis velocity (stance frame) when it is valid — with the stance
-      // foot fixed it is d(p̄_com − p_st)/dt up to the pelvis rotation — rather than the kinematic
-      // output rate, which carries every joint-velocity spike of the touchdown.
-      double rate[2] = {dy[0], dy[1]};
-      if (config.capture_use_estimate && v_ok) {
-        rate[0] = in.v_H_m_s[0];
-        rate[1] = state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1];
-      }
       // The reference rate is the plan's, plus the part of the command the gait library cannot
       // represent (a command beyond its grid, where the gait is the edge entry's): without it the
       // capture term would brake every step at the edge entry's speed.
@@ -599,10 +601,8 @@ void walking_step(const WalkingConfig& config, const WalkingInput& in, WalkingSt
         // has a lateral base (the gaits' own steps are 3–10 cm wide): p_sw − p_st = y1 − y5 (y); and
         // at least half that beyond p̄_com's capture point y + T_c ẏ (LIP), so that the body comes to
         // rest between the feet rather than over the new one: y5 ≥ W/2 − T_c ẏ.
-        const double Tc = std::sqrt(y_des[2] > 0.1 ? y_des[2] / config.gravity_mps2 : 0.08);
-        const double vy_view = v_ok ? (state.stance == 1 ? -in.v_H_m_s[1] : in.v_H_m_s[1]) : dy[kLateralComOutput];
         const double W = config.stop_step_width_m;
-        const double a = y[kLateralComOutput] + W, c = 0.5 * W - Tc * vy_view;
+        const double a = y[kLateralComOutput] + W, c = 0.5 * W - Tc * rate[kLateralComOutput];
         const double min_y5 = a > c ? a : c;
         if (y_des[5] < min_y5) y_des[5] += b * (min_y5 - y_des[5]);
       }

@@ -197,6 +197,7 @@ struct WalkingState {
   double offset_rate[kMaxOutputs] = {};
   double stand_start[gaits::kDsOutputs] = {};
   double stand_start_rate[gaits::kDsOutputs] = {};  // output rates when a stop entered standing
+  double stand_height_m = 0.8, stand_pitch_rad = 0.0;  // standing targets (set on entering kStand)
   double stand_com_offset[2] = {0.0, 0.0};
   double ss_roll_pitch[2] = {0.0, 0.0};  // SS pelvis roll and pitch targets (stance frame)
   double launch_s = 0.0;                 // > 0 while the first step's DS is held (launch)

@@ -195,6 +195,25 @@ bool pelvis_xy_at(const Log& log, double t, double* x, double* y) {
   return false;
 }
 
+// Runs `s` (one log row per 20 ticks) and gives the pelvis's (truth) average velocity over [t0, t1].
+struct AverageVelocity {
+  bool fell = true, logged = false;
+  double vx_mps = 0.0, vy_mps = 0.0;
+};
+AverageVelocity average_velocity(host_sim::Scenario s, double t0, double t1) {
+  s.log_decimation = 20;
+  std::string text;
+  const host_sim::RunResult r = run_closed_loop(s, &text);
+  const Log log = parse(text);
+  AverageVelocity v;
+  v.fell = r.fell;
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  v.logged = pelvis_xy_at(log, t0, &x0, &y0) && pelvis_xy_at(log, t1, &x1, &y1);
+  v.vx_mps = (x1 - x0) / (t1 - t0);
+  v.vy_mps = (y1 - y0) / (t1 - t0);
+  return v;
+}
+
 }  // namespace
 
 TEST(Walking, StepsInPlaceForTenSecondsWithoutAFall) {
@@ -212,17 +231,10 @@ TEST(Walking, ForwardCommandWalksForward) {
   // Half stick (0.3 m/s with vx_max 0.6) from 4 s; the average over 6–11 s is the 0.2–0.4 m/s
   // (full-model gait, seeds 1–16: 0.25–0.29 m/s, none falls; docs/walking.md).
   if (kSanitized) return;  // 12 s of simulation: the plain build only
-  host_sim::Scenario s = stepping(11.5, 0.5, 4.0, 0);
-  s.log_decimation = 20;
-  std::string text;
-  const host_sim::RunResult r = run_closed_loop(s, &text);
-  CHECK_FALSE(r.fell);
-  const Log log = parse(text);
-  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-  CHECK(pelvis_xy_at(log, 6.0, &x0, &y0));
-  CHECK(pelvis_xy_at(log, 11.0, &x1, &y1));
-  const double vx = (x1 - x0) / 5.0;
-  CHECK_TEXT(vx > 0.2 && vx < 0.4, ("average forward speed " + std::to_string(vx) + " m/s").c_str());
+  const AverageVelocity v = average_velocity(stepping(11.5, 0.5, 4.0, 0), 6.0, 11.0);
+  CHECK_FALSE(v.fell);
+  CHECK(v.logged);
+  CHECK_TEXT(v.vx_mps > 0.2 && v.vx_mps < 0.4, ("average forward speed " + std::to_string(v.vx_mps) + " m/s").c_str());
 }
 
 TEST(Walking, LateralCommandMovesSideways) {
@@ -230,17 +242,9 @@ TEST(Walking, LateralCommandMovesSideways) {
   // (full-model gait, seeds 1–16: 0.19–0.27 m/s, twice the command, none falls; docs/walking.md),
   // and the forward drift stays small beside it.
   if (kSanitized) return;  // 11.5 s of simulation: the plain build only
-  host_sim::Scenario s = stepping(11.5, 1.0, 5.0, 1);
-  s.log_decimation = 20;
-  std::string text;
-  const host_sim::RunResult r = run_closed_loop(s, &text);
-  CHECK_FALSE(r.fell);
-  const Log log = parse(text);
-  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-  CHECK(pelvis_xy_at(log, 7.0, &x0, &y0));
-  CHECK(pelvis_xy_at(log, 11.0, &x1, &y1));
-  const double vy = (y1 - y0) / 4.0;
-  CHECK_TEXT(vy > 0.05 && vy < 0.4, ("average lateral speed " + std::to_string(vy) + " m/s").c_str());
-  CHECK_TEXT(std::fabs(vy) > std::fabs((x1 - x0) / 4.0),
-             ("forward drift " + std::to_string((x1 - x0) / 4.0) + " m/s").c_str());
+  const AverageVelocity v = average_velocity(stepping(11.5, 1.0, 5.0, 1), 7.0, 11.0);
+  CHECK_FALSE(v.fell);
+  CHECK(v.logged);
+  CHECK_TEXT(v.vy_mps > 0.05 && v.vy_mps < 0.4, ("average lateral speed " + std::to_string(v.vy_mps) + " m/s").c_str());
+  CHECK_TEXT(std::fabs(v.vy_mps) > std::fabs(v.vx_mps), ("forward drift " + std::to_string(v.vx_mps) + " m/s").c_str());
 }
